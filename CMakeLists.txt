@@ -1,0 +1,70 @@
+cmake_minimum_required(VERSION 3.16)
+project(meshq VERSION 0.1.0 LANGUAGES CXX)
+
+# Users include headers as C++17; the library itself is built the same way.
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(MESHQ_BUILD_TESTS "Build the test suite" ON)
+option(MESHQ_BUILD_BENCHMARKS "Build the benchmark suite (needs Google Benchmark)" OFF)
+option(MESHQ_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+option(MESHQ_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+
+if(MESHQ_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# OpenMP parallelises the per-element kernels; see docs/DESIGN.md for the choice.
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+
+# ---- The library: every .cpp under src/ except the command-line tool.
+file(GLOB_RECURSE MESHQ_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
+list(FILTER MESHQ_SOURCES EXCLUDE REGEX "/src/cli/")
+add_library(meshq ${MESHQ_SOURCES})
+add_library(meshq::meshq ALIAS meshq)
+target_include_directories(meshq
+  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
+  PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(meshq PUBLIC Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX)
+target_compile_options(meshq PRIVATE -Wall -Wextra)
+set_target_properties(meshq PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# ---- Command-line tool and examples.
+file(GLOB MESHQ_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
+if(MESHQ_CLI_SOURCES)
+  add_executable(meshq_cli ${MESHQ_CLI_SOURCES})
+  set_target_properties(meshq_cli PROPERTIES OUTPUT_NAME meshq)
+  target_link_libraries(meshq_cli PRIVATE meshq)
+  install(TARGETS meshq_cli RUNTIME DESTINATION bin)
+endif()
+add_subdirectory(examples)
+
+# ---- Install + package config: find_package(meshq CONFIG REQUIRED) then link meshq::meshq.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS meshq EXPORT meshqTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT meshqTargets NAMESPACE meshq:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/meshq)
+configure_package_config_file(cmake/meshqConfig.cmake.in ${PROJECT_BINARY_DIR}/meshqConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/meshq)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/meshqConfigVersion.cmake COMPATIBILITY SameMajorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/meshqConfig.cmake ${PROJECT_BINARY_DIR}/meshqConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/meshq)
+
+if(MESHQ_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(MESHQ_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+if(MESHQ_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()

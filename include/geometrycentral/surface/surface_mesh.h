@@ -1,0 +1,225 @@
+#pragma once
+// SurfaceMesh: a general polygon mesh — boundary, non-manifold edges and vertices, and
+// non-orientable surfaces are all allowed.
+//
+// Layout (arrays indexed by raw element index):
+//   halfedges: next, tail vertex, face; on general meshes also edge, sibling, orientation and the
+//              circular per-vertex outgoing / incoming lists;
+//   vertices:  one outgoing halfedge; faces: one halfedge; edges (general meshes): one halfedge.
+// ManifoldSurfaceMesh stores no edge arrays at all: twin(h) = h ^ 1 and edge(h) = h / 2.
+//
+// Enumeration (tangent frames and matrix layouts depend on it):
+//   vertex i = input vertex i; face i = polygon i, f.halfedge() = the side poly[0] -> poly[1];
+//   general meshes number halfedges face by face, side by side, and number edges (keyed by the
+//   unordered vertex pair) at first encounter, e.halfedge() being that first halfedge;
+//   v.halfedge() = the outgoing halfedge at v's last corner in input order.
+// A general mesh has no exterior halfedges and no boundary loops: a boundary edge has a single
+// halfedge, which is its own sibling.
+
+#include "geometrycentral/surface/halfedge_element_types.h"
+#include "geometrycentral/utilities/mesh_data.h"
+#include "geometrycentral/utilities/utilities.h"
+
+#include <Eigen/Core>
+
+#include <cstddef>
+#include <functional>
+#include <list>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <tuple>
+#include <vector>
+
+namespace geometrycentral {
+namespace surface {
+
+class SurfaceMesh {
+public:
+  // Builds the mesh from polygons listed counter-clockwise. Throws std::runtime_error naming the
+  // problem and the face/vertex indices: an index out of range, a face with fewer than three
+  // vertices or a repeated vertex, an unreferenced vertex (the vertex count is max index + 1).
+  SurfaceMesh(const std::vector<std::vector<size_t>>& polygons);
+  // Same; declared for compatibility, throws "not implemented" when `twins` is non-empty.
+  SurfaceMesh(const std::vector<std::vector<size_t>>& polygons,
+              const std::vector<std::vector<std::tuple<size_t, size_t>>>& twins);
+  // F×D integer matrix, one face per row (negative entries are rejected).
+  template <typename T>
+  SurfaceMesh(const Eigen::MatrixBase<T>& faces);
+
+  virtual ~SurfaceMesh();
+  SurfaceMesh(const SurfaceMesh&) = delete;
+  SurfaceMesh& operator=(const SurfaceMesh&) = delete;
+  SurfaceMesh(SurfaceMesh&&) = delete;
+  SurfaceMesh& operator=(SurfaceMesh&&) = delete;
+
+  // ---- Counts.
+  size_t nHalfedges() const { return nHalfedgesCount; } // 2E on M, Σ face degrees on G
+  size_t nInteriorHalfedges() const { return nInteriorHalfedgesCount; }
+  size_t nExteriorHalfedges() const { return nHalfedgesCount - nInteriorHalfedgesCount; }
+  size_t nCorners() const { return nInteriorHalfedgesCount; }
+  size_t nVertices() const { return nVerticesCount; }
+  size_t nInteriorVertices(); // O(V)
+  size_t nEdges() const { return nEdgesCount; }
+  size_t nFaces() const { return nFacesCount; }
+  size_t nBoundaryLoops() const { return nBoundaryLoopsCount; } // 0 on general meshes
+
+  // Buffer sizes (what MeshData allocates); equal to the counts after construction.
+  size_t nHalfedgesCapacity() const { return heNextArr.size(); }
+  size_t nVerticesCapacity() const { return vHalfedgeArr.size(); }
+  size_t nEdgesCapacity() const { return nEdgesCapacityCount; }
+  size_t nFacesCapacity() const { return nFacesFillCount; }
+  size_t nBoundaryLoopsCapacity() const { return nBoundaryLoopsFillCount; }
+  // 1 + the largest raw index in use.
+  size_t nHalfedgesIndexSize() const { return heNextArr.size(); }
+  size_t nCornersIndexSize() const { return heNextArr.size(); }
+  size_t nVerticesIndexSize() const { return vHalfedgeArr.size(); }
+  size_t nEdgesIndexSize() const { return nEdgesCapacityCount; }
+  size_t nFacesIndexSize() const { return nFacesFillCount; }
+  size_t nBoundaryLoopsIndexSize() const { return nBoundaryLoopsFillCount; }
+
+  // ---- Properties.
+  virtual bool hasBoundary(); // G: O(E) scan; M: nBoundaryLoops() > 0
+  bool isTriangular();
+  // V − E + F + B, boundary loops counted as faces (B = 0 on general meshes).
+  int eulerCharacteristic() const;
+  // Sum of the genera of the components: (2C − B − χ_open)/2 where χ_open = V − E + F. Unlike the
+  // reference it is right with boundary (an annulus has genus 0) and with several components. On
+  // a general mesh B is the number of connected pieces of the boundary-edge graph.
+  int genus() const;
+  // Components joined through edges (the reference miscounts general meshes with boundary).
+  size_t nConnectedComponents() const;
+  bool isEdgeManifold();
+  bool isManifold();
+  bool isOriented();
+  VertexData<bool> getVertexBoundaryStatus();
+  VertexData<bool> getVertexManifoldStatus();
+  EdgeData<bool> getEdgeManifoldStatus();
+  EdgeData<bool> getEdgeOrientedStatus(); // manifold and oriented
+  bool usesImplicitTwin() const { return useImplicitTwinFlag; }
+
+  // ---- Ranges over live elements, by increasing raw index.
+  VertexSet vertices();
+  HalfedgeSet halfedges(); // exterior ones included
+  HalfedgeInteriorSet interiorHalfedges();
+  HalfedgeExteriorSet exteriorHalfedges();
+  CornerSet corners();
+  EdgeSet edges();
+  FaceSet faces();
+  BoundaryLoopSet boundaryLoops();
+
+  // Element by raw index (dense on a compressed mesh).
+  Vertex vertex(size_t index);
+  Halfedge halfedge(size_t index);
+  Corner corner(size_t index);
+  Edge edge(size_t index);
+  Face face(size_t index);
+  BoundaryLoop boundaryLoop(size_t index);
+
+  // ---- Dense 0-based numberings, in iteration order.
+  VertexData<size_t> getVertexIndices();
+  VertexData<size_t> getInteriorVertexIndices(); // INVALID_IND on boundary vertices
+  HalfedgeData<size_t> getHalfedgeIndices();
+  CornerData<size_t> getCornerIndices();
+  EdgeData<size_t> getEdgeIndices();
+  FaceData<size_t> getFaceIndices();
+  BoundaryLoopData<size_t> getBoundaryLoopIndices();
+
+  // Dense vertex indices of each face, from f.halfedge().
+  std::vector<std::vector<size_t>> getFaceVertexList();
+  // F×D matrix with D = the first face's degree; throws on a face of another degree.
+  template <typename T>
+  Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> getFaceVertexMatrix();
+
+  // The first edge around `a` that ends at `b`, else Edge().
+  Edge connectingEdge(Vertex a, Vertex b);
+  void printStatistics() const;
+
+  // Exact deep copy, keeping the dynamic type (a manifold mesh copies to a manifold mesh).
+  std::unique_ptr<SurfaceMesh> copy() const;
+  virtual std::unique_ptr<SurfaceMesh> copyToSurfaceMesh() const;
+  // Throws unless manifold and oriented; same vertex and face order.
+  std::unique_ptr<ManifoldSurfaceMesh> toManifoldMesh();
+  // Exhaustive invariant check; throws std::logic_error naming the first broken invariant.
+  void validateConnectivity();
+
+  bool isCompressed() const { return true; } // no mutation yet, so always compressed
+
+  // Callbacks run when the mesh is destroyed (MeshData detaches itself through these).
+  std::list<std::function<void()>> meshDeleteCallbackList;
+
+  // ---- Raw connectivity arrays, read-only, for kernels that sweep contiguous memory.
+  // Indexed by raw halfedge index. On a manifold mesh edge / sibling / orientation are implicit
+  // (rawHalfedgeEdges() is empty there; use h / 2, h ^ 1 and h even).
+  const std::vector<size_t>& rawHalfedgeNext() const { return heNextArr; }
+  const std::vector<size_t>& rawHalfedgeVertex() const { return heVertexArr; }
+  const std::vector<size_t>& rawHalfedgeFace() const { return heFaceArr; }
+  const std::vector<size_t>& rawHalfedgeEdge() const { return heEdgeArr; }
+  const std::vector<size_t>& rawHalfedgeSibling() const { return heSiblingArr; }
+  const std::vector<size_t>& rawVertexHalfedge() const { return vHalfedgeArr; }
+  const std::vector<size_t>& rawFaceHalfedge() const { return fHalfedgeArr; }
+  const std::vector<size_t>& rawEdgeHalfedge() const { return eHalfedgeArr; }
+
+protected:
+  SurfaceMesh(bool useImplicitTwin); // empty mesh, filled by a subclass or copy()
+
+  // Shared by both mesh kinds: checks the polygon list and returns the vertex count.
+  static size_t validatePolygons(const std::vector<std::vector<size_t>>& polygons);
+  void copyArraysTo(SurfaceMesh& target) const;
+  bool vertexFacesFormOneFan(size_t v) const; // G: edge-connected fan through v's edges
+
+  // Halfedge arrays.
+  std::vector<size_t> heNextArr;
+  std::vector<size_t> heVertexArr;
+  std::vector<size_t> heFaceArr; // on M, exterior halfedges hold their boundary loop's face slot
+  // General-mesh arrays (empty on M).
+  std::vector<size_t> heEdgeArr;
+  std::vector<size_t> heSiblingArr;
+  std::vector<char> heOrientArr;
+  std::vector<size_t> heVertOutNextArr; // next halfedge in the tail vertex's outgoing list
+  std::vector<size_t> heVertInNextArr;  // next halfedge in the tip vertex's incoming list
+  std::vector<size_t> vHeOutStartArr;
+  std::vector<size_t> vHeInStartArr;
+  std::vector<size_t> eHalfedgeArr;
+  // Vertex and face arrays. On M, boundary loops occupy the back of fHalfedgeArr.
+  std::vector<size_t> vHalfedgeArr;
+  std::vector<size_t> fHalfedgeArr;
+
+  bool useImplicitTwinFlag;
+  size_t nHalfedgesCount = 0;
+  size_t nInteriorHalfedgesCount = 0;
+  size_t nVerticesCount = 0;
+  size_t nEdgesCount = 0;
+  size_t nEdgesCapacityCount = 0;
+  size_t nFacesCount = 0;
+  size_t nFacesFillCount = 0;
+  size_t nBoundaryLoopsCount = 0;
+  size_t nBoundaryLoopsFillCount = 0;
+
+  size_t boundaryLoopIndToFaceInd(size_t bl) const { return fHalfedgeArr.size() - 1 - bl; }
+  size_t faceIndToBoundaryLoopInd(size_t f) const { return fHalfedgeArr.size() - 1 - f; }
+
+  friend class Vertex;
+  friend class Halfedge;
+  friend class Corner;
+  friend class Edge;
+  friend class Face;
+  friend class BoundaryLoop;
+  friend struct VertexRangeF;
+  friend struct HalfedgeRangeF;
+  friend struct HalfedgeInteriorRangeF;
+  friend struct HalfedgeExteriorRangeF;
+  friend struct CornerRangeF;
+  friend struct EdgeRangeF;
+  friend struct FaceRangeF;
+  friend struct BoundaryLoopRangeF;
+};
+
+// Converts an integer matrix (one face per row) to a polygon list; negative entries throw.
+template <typename T>
+std::vector<std::vector<size_t>> polygonsFromMatrix(const Eigen::MatrixBase<T>& faces);
+
+} // namespace surface
+} // namespace geometrycentral
+
+#include "geometrycentral/surface/surface_mesh.ipp"

@@ -1,0 +1,393 @@
+// Wavefront OBJ reader and writer.
+//
+// Reading is parallel and deterministic. The buffer is cut into chunks at line boundaries; a first
+// pass counts, per chunk, its lines and its v / vt / vn / f records; prefix sums of those counts
+// give every chunk its first line number and the global index of its first vertex, UV and face.
+// A second pass parses every chunk straight into the final arrays. A relative (negative) index in
+// a face resolves against the vertices read so far, i.e. the chunk's first vertex index plus the
+// vertices already read in the chunk, so the result never depends on the chunking. Each chunk
+// stops at its first error and the error of the earliest chunk is reported, which is the first
+// error in the file.
+//
+// Indices: positive indices are 1-based and may refer to any vertex in the file (forward
+// references are allowed); 0 is an error; negative indices count back from the vertices read so
+// far (-1 = the latest). The same rules apply to vt and vn indices.
+// UVs: paramCoordinates is filled only if some face corner has a vt index; corners without one
+// get (0, 0).
+
+#include "io/mesh_formats.h"
+#include "io/output_buffer.h"
+#include "io/text_scanner.h"
+
+#include <algorithm>
+#include <cstring>
+#include <exception>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace geometrycentral {
+namespace surface {
+namespace io {
+
+namespace {
+
+enum class ObjRecord { Vertex, TexCoord, Normal, Face, Ignored, Unknown };
+
+// Records that carry nothing meshq reads (grouping, materials, lines, points, free-form geometry).
+bool isIgnoredKeyword(std::string_view keyword) {
+  static const char* const ignored[] = {"g",     "o",    "s",   "usemtl", "mtllib",   "l",        "p",
+                                        "vp",    "cstype", "deg", "bmat",   "step",     "curv",     "curv2",
+                                        "surf",  "parm", "trim", "hole",   "scrv",     "sp",       "end",
+                                        "con",   "mg",   "bevel", "c_interp", "d_interp", "lod",   "shadow_obj",
+                                        "trace_obj", "ctech", "stech", "maplib", "usemap"};
+  for (const char* word : ignored) {
+    if (keyword == word) return true;
+  }
+  return false;
+}
+
+// Both passes classify lines with this function, so their counts always agree.
+ObjRecord classify(std::string_view keyword) {
+  if (keyword == "v") return ObjRecord::Vertex;
+  if (keyword == "vt") return ObjRecord::TexCoord;
+  if (keyword == "vn") return ObjRecord::Normal;
+  if (keyword == "f") return ObjRecord::Face;
+  if (isIgnoredKeyword(keyword)) return ObjRecord::Ignored;
+  return ObjRecord::Unknown;
+}
+
+// The keyword of the line starting at p: the characters after leading blanks up to the next blank
+// or newline; empty for blank lines and comment lines.
+std::string_view lineKeyword(const char* p, const char* end) {
+  while (p != end && isBlank(*p)) p++;
+  if (p == end || *p == '#') return {};
+  const char* start = p;
+  while (p != end && !isSpace(*p)) p++;
+  return std::string_view(start, size_t(p - start));
+}
+
+struct Counts {
+  size_t newlines = 0, v = 0, vt = 0, vn = 0, f = 0;
+};
+
+Counts countChunk(const char* p, const char* end) {
+  Counts c;
+  while (p != end) {
+    switch (classify(lineKeyword(p, end))) {
+    case ObjRecord::Vertex: c.v++; break;
+    case ObjRecord::TexCoord: c.vt++; break;
+    case ObjRecord::Normal: c.vn++; break;
+    case ObjRecord::Face: c.f++; break;
+    default: break;
+    }
+    const void* nl = std::memchr(p, '\n', size_t(end - p));
+    if (nl == nullptr) break;
+    c.newlines++;
+    p = static_cast<const char*>(nl) + 1;
+  }
+  return c;
+}
+
+// Chunk boundaries: starts of lines near equal fractions of the buffer; chunk i is
+// [starts[i], starts[i+1]).
+std::vector<const char*> splitAtLines(const char* begin, const char* end, size_t nChunks) {
+  std::vector<const char*> starts(nChunks + 1, end);
+  starts[0] = begin;
+  size_t size = size_t(end - begin);
+  for (size_t i = 1; i < nChunks; i++) {
+    const char* guess = std::max(begin + size / nChunks * i, starts[i - 1]);
+    const void* nl = std::memchr(guess, '\n', size_t(end - guess));
+    starts[i] = nl ? static_cast<const char*>(nl) + 1 : end;
+  }
+  return starts;
+}
+
+size_t chooseChunkCount(size_t size) {
+  constexpr size_t minChunkBytes = size_t(1) << 18;
+  size_t threads = 1;
+#ifdef _OPENMP
+  threads = size_t(omp_get_max_threads());
+#endif
+  return std::max<size_t>(1, std::min(size / minChunkBytes, 8 * threads));
+}
+
+// Totals of the whole file, for range checks.
+struct Totals {
+  size_t v, vt, vn;
+};
+
+// Where a chunk writes: the global index of its first vertex / UV / normal / face.
+struct ChunkBase {
+  size_t line = 1, v = 0, vt = 0, vn = 0, f = 0;
+};
+
+// UV indices of the faces of one chunk that have any: face (global index) and one vt index per
+// corner (INVALID_IND where the corner has none), flattened.
+struct ChunkUVs {
+  std::vector<size_t> faces;
+  std::vector<size_t> cornerIndices;
+};
+
+class ChunkParser {
+public:
+  ChunkParser(TextScanner& scanner, const ChunkBase& base, const Totals& totals, SimplePolygonMesh& mesh,
+              std::vector<Vector2>& uvs, ChunkUVs& chunkUVs)
+      : sc_(scanner), totals_(totals), mesh_(mesh), uvs_(uvs), chunkUVs_(chunkUVs), nV_(base.v), nVT_(base.vt),
+        nVN_(base.vn), nF_(base.f) {}
+
+  void run() {
+    while (true) {
+      if (!sc_.atLineEnd(true)) parseRecord();
+      if (!sc_.nextLine()) break;
+    }
+  }
+
+private:
+  void parseRecord() {
+    std::string_view keyword = sc_.token();
+    switch (classify(keyword)) {
+    case ObjRecord::Vertex: parseVertex(); break;
+    case ObjRecord::TexCoord: parseTexCoord(); break;
+    case ObjRecord::Normal: parseNormal(); break;
+    case ObjRecord::Face: parseFace(); break;
+    case ObjRecord::Ignored: break;
+    case ObjRecord::Unknown: sc_.fail("unknown OBJ record " + quoteToken(keyword));
+    }
+  }
+
+  // v x y z [w | r g b [a]]: extra numeric columns are allowed and ignored.
+  void parseVertex() {
+    Vector3 p;
+    p.x = sc_.lineDouble("x coordinate");
+    p.y = sc_.lineDouble("y coordinate");
+    p.z = sc_.lineDouble("z coordinate");
+    sc_.skipNumbersToLineEnd(true, "vertex value (after x y z only numbers such as colours may follow)");
+    mesh_.vertexCoordinates[nV_++] = p;
+  }
+
+  // vt u [v [w]]
+  void parseTexCoord() {
+    Vector2 uv{0., 0.};
+    uv.x = sc_.lineDouble("u texture coordinate");
+    if (!sc_.atLineEnd(true)) uv.y = sc_.lineDouble("v texture coordinate");
+    if (!sc_.atLineEnd(true)) sc_.lineDouble("w texture coordinate");
+    sc_.expectLineEnd(true, "after the texture coordinates");
+    uvs_[nVT_++] = uv;
+  }
+
+  // vn x y z: checked, then ignored.
+  void parseNormal() {
+    sc_.lineDouble("normal x");
+    sc_.lineDouble("normal y");
+    sc_.lineDouble("normal z");
+    sc_.expectLineEnd(true, "after the normal");
+    nVN_++;
+  }
+
+  // f t1 t2 t3 ...  with tokens i, i/t, i/t/n, i//n (an empty t or n is allowed).
+  void parseFace() {
+    corners_.clear();
+    cornerUVs_.clear();
+    bool anyUV = false;
+    while (!sc_.atLineEnd(true)) {
+      std::string_view tok = sc_.token();
+      size_t fields[3] = {INVALID_IND, INVALID_IND, INVALID_IND};
+      splitFaceToken(tok, fields);
+      corners_.push_back(fields[0]);
+      cornerUVs_.push_back(fields[1]);
+      anyUV = anyUV || fields[1] != INVALID_IND;
+    }
+    if (corners_.size() < 3) {
+      sc_.fail("face with " + std::to_string(corners_.size()) + " vertices (at least 3 are needed)");
+    }
+    mesh_.polygons[nF_].assign(corners_.begin(), corners_.end());
+    if (anyUV) {
+      chunkUVs_.faces.push_back(nF_);
+      chunkUVs_.cornerIndices.insert(chunkUVs_.cornerIndices.end(), cornerUVs_.begin(), cornerUVs_.end());
+    }
+    nF_++;
+  }
+
+  // Splits "i[/[t][/[n]]]" and resolves each present field to a 0-based index.
+  void splitFaceToken(std::string_view tok, size_t fields[3]) {
+    static const char* const names[3] = {"vertex", "texture coordinate", "normal"};
+    const size_t readSoFar[3] = {nV_, nVT_, nVN_};
+    const size_t totals[3] = {totals_.v, totals_.vt, totals_.vn};
+    size_t field = 0;
+    const char* p = tok.data();
+    const char* end = p + tok.size();
+    while (true) {
+      const char* slash = static_cast<const char*>(std::memchr(p, '/', size_t(end - p)));
+      const char* fieldEnd = slash ? slash : end;
+      if (fieldEnd != p) {
+        fields[field] = resolveIndex(p, fieldEnd, readSoFar[field], totals[field], names[field], tok);
+      } else if (field == 0) {
+        sc_.fail("face corner " + quoteToken(tok) + " has no vertex index");
+      }
+      if (!slash) break;
+      if (++field == 3) sc_.fail("face corner " + quoteToken(tok) + " has more than three '/'-separated fields");
+      p = slash + 1;
+    }
+  }
+
+  size_t resolveIndex(const char* first, const char* last, size_t readSoFar, size_t total, const char* kind,
+                      std::string_view tok) {
+    long long idx;
+    if (!parseInteger(first, last, idx)) {
+      sc_.fail(std::string("invalid ") + kind + " index " + quoteToken(std::string_view(first, size_t(last - first))) +
+               " in face corner " + quoteToken(tok) + " (expected a non-zero integer)");
+    }
+    if (idx > 0) {
+      if (static_cast<unsigned long long>(idx) > total) {
+        sc_.fail(std::string(kind) + " index " + std::to_string(idx) + " is out of range (the file has " +
+                 std::to_string(total) + " " + kind + (total == 1 ? "" : "s") + ")");
+      }
+      return size_t(idx - 1);
+    }
+    if (idx == 0) sc_.fail(std::string(kind) + " index 0 is invalid (OBJ indices start at 1)");
+    if (idx < -static_cast<long long>(readSoFar)) {
+      sc_.fail(std::string("relative ") + kind + " index " + std::to_string(idx) + " reaches before the first " +
+               kind + " (only " + std::to_string(readSoFar) + " read so far)");
+    }
+    return size_t(static_cast<long long>(readSoFar) + idx);
+  }
+
+  TextScanner& sc_;
+  const Totals& totals_;
+  SimplePolygonMesh& mesh_;
+  std::vector<Vector2>& uvs_;
+  ChunkUVs& chunkUVs_;
+  size_t nV_, nVT_, nVN_, nF_;
+  std::vector<size_t> corners_, cornerUVs_;
+};
+
+// Per-corner UVs for every face, once all vt records are known.
+void assembleUVs(const std::vector<ChunkUVs>& chunkUVs, const std::vector<Vector2>& uvs, SimplePolygonMesh& mesh) {
+  bool any = false;
+  for (const ChunkUVs& c : chunkUVs) any = any || !c.faces.empty();
+  if (!any) return;
+  size_t nF = mesh.polygons.size();
+  mesh.paramCoordinates.resize(nF);
+#pragma omp parallel for schedule(static)
+  for (long long f = 0; f < static_cast<long long>(nF); f++) {
+    mesh.paramCoordinates[f].assign(mesh.polygons[f].size(), Vector2{0., 0.});
+  }
+#pragma omp parallel for schedule(dynamic, 1)
+  for (long long c = 0; c < static_cast<long long>(chunkUVs.size()); c++) {
+    const ChunkUVs& chunk = chunkUVs[c];
+    size_t corner = 0;
+    for (size_t f : chunk.faces) {
+      for (Vector2& uv : mesh.paramCoordinates[f]) {
+        size_t idx = chunk.cornerIndices[corner++];
+        if (idx != INVALID_IND) uv = uvs[idx];
+      }
+    }
+  }
+}
+
+} // namespace
+
+void readObj(const char* data, size_t size, const std::string& source, SimplePolygonMesh& out) {
+  out.clear();
+  if (size == 0) throwFileError(source, "file is empty");
+
+  const size_t nChunks = chooseChunkCount(size);
+  const std::vector<const char*> starts = splitAtLines(data, data + size, nChunks);
+
+  // Pass 1: count records per chunk.
+  std::vector<Counts> counts(nChunks);
+#pragma omp parallel for schedule(dynamic, 1)
+  for (long long c = 0; c < static_cast<long long>(nChunks); c++) counts[c] = countChunk(starts[c], starts[c + 1]);
+
+  std::vector<ChunkBase> bases(nChunks);
+  for (size_t c = 1; c < nChunks; c++) {
+    bases[c].line = bases[c - 1].line + counts[c - 1].newlines;
+    bases[c].v = bases[c - 1].v + counts[c - 1].v;
+    bases[c].vt = bases[c - 1].vt + counts[c - 1].vt;
+    bases[c].vn = bases[c - 1].vn + counts[c - 1].vn;
+    bases[c].f = bases[c - 1].f + counts[c - 1].f;
+  }
+  const Totals totals{bases.back().v + counts.back().v, bases.back().vt + counts.back().vt,
+                      bases.back().vn + counts.back().vn};
+  out.vertexCoordinates.resize(totals.v);
+  out.polygons.resize(bases.back().f + counts.back().f);
+  std::vector<Vector2> uvs(totals.vt);
+
+  // Pass 2: parse every chunk into place; keep each chunk's first error.
+  std::vector<ChunkUVs> chunkUVs(nChunks);
+  std::vector<std::exception_ptr> errors(nChunks);
+#pragma omp parallel for schedule(dynamic, 1)
+  for (long long c = 0; c < static_cast<long long>(nChunks); c++) {
+    try {
+      TextScanner scanner(starts[c], starts[c + 1], source, bases[c].line);
+      ChunkParser(scanner, bases[c], totals, out, uvs, chunkUVs[c]).run();
+    } catch (...) {
+      errors[c] = std::current_exception();
+    }
+  }
+  for (const std::exception_ptr& e : errors) {
+    if (e) {
+      out.clear();
+      std::rethrow_exception(e);
+    }
+  }
+  if (totals.v == 0) throwFileError(source, "no vertices ('v' records) found; this is not an OBJ mesh");
+  assembleUVs(chunkUVs, uvs, out);
+}
+
+void writeObj(const SimplePolygonMesh& mesh, std::ostream& os) {
+  OutputBuffer out(os);
+  out.put("# Mesh written by meshq\n#  vertices: ");
+  out.putUnsigned(mesh.nVertices());
+  out.put("\n#     faces: ");
+  out.putUnsigned(mesh.nFaces());
+  out.put("\n\n");
+  for (const Vector3& p : mesh.vertexCoordinates) {
+    out.put("v ");
+    out.putDouble(p.x);
+    out.put(' ');
+    out.putDouble(p.y);
+    out.put(' ');
+    out.putDouble(p.z);
+    out.put('\n');
+  }
+  const bool withUVs = mesh.hasParameterization();
+  if (withUVs && mesh.paramCoordinates.size() != mesh.polygons.size()) {
+    throw std::runtime_error("writeObj: paramCoordinates has " + std::to_string(mesh.paramCoordinates.size()) +
+                             " entries but the mesh has " + std::to_string(mesh.nFaces()) + " faces");
+  }
+  for (size_t f = 0; withUVs && f < mesh.nFaces(); f++) {
+    if (mesh.paramCoordinates[f].size() != mesh.polygons[f].size()) {
+      throw std::runtime_error("writeObj: face " + std::to_string(f) + " has " + std::to_string(mesh.polygons[f].size()) +
+                               " corners but " + std::to_string(mesh.paramCoordinates[f].size()) + " UVs");
+    }
+    for (const Vector2& uv : mesh.paramCoordinates[f]) {
+      out.put("vt ");
+      out.putDouble(uv.x);
+      out.put(' ');
+      out.putDouble(uv.y);
+      out.put('\n');
+    }
+  }
+  // One vt per corner, in face order, so corner c (counted over all faces) uses vt c + 1.
+  size_t corner = 0;
+  for (const std::vector<size_t>& face : mesh.polygons) {
+    out.put('f');
+    for (size_t v : face) {
+      out.put(' ');
+      out.putUnsigned(static_cast<unsigned long long>(v) + 1);
+      if (withUVs) {
+        out.put('/');
+        out.putUnsigned(++corner);
+      }
+    }
+    out.put('\n');
+  }
+  out.finish();
+}
+
+} // namespace io
+} // namespace surface
+} // namespace geometrycentral

@@ -1,0 +1,154 @@
+// OFF reader and writer (Geomview Object File Format).
+//
+// Layout: an optional header keyword [ST][C][N]OFF (OFF, COFF, NOFF, CNOFF, STOFF, ...), then
+// "nV nF [nE]" (on the keyword's line or the next one), nV vertex lines "x y z [extra...]" and nF
+// face lines "d i_1 ... i_d [colour...]" with 0-based indices. Extra numeric columns (colours,
+// normals, texture coordinates) are ignored; '#' starts a comment anywhere; blank lines are
+// skipped. Each vertex and face is one line. 4OFF / nOFF (other dimensions) and binary OFF are
+// rejected, as is anything but blanks and comments after the last face.
+
+#include "io/mesh_formats.h"
+#include "io/output_buffer.h"
+#include "io/text_scanner.h"
+
+namespace geometrycentral {
+namespace surface {
+namespace io {
+
+namespace {
+
+// [ST][C][N]OFF
+bool isOffKeyword(std::string_view k) {
+  if (k.size() < 3 || k.substr(k.size() - 3) != "OFF") return false;
+  k.remove_suffix(3);
+  if (k.substr(0, 2) == "ST") k.remove_prefix(2);
+  if (!k.empty() && k.front() == 'C') k.remove_prefix(1);
+  if (!k.empty() && k.front() == 'N') k.remove_prefix(1);
+  return k.empty();
+}
+
+// Moves to the next line holding data (not blank, not a comment); false at the end of the file.
+bool nextDataLine(TextScanner& sc) {
+  do {
+    if (!sc.nextLine()) return false;
+  } while (sc.atLineEnd(true));
+  return true;
+}
+
+// Reads "nV nF [nE]" at the current position and checks them against the file size.
+void readCounts(TextScanner& sc, size_t& nV, size_t& nF) {
+  nV = sc.lineInteger<size_t>("vertex count");
+  nF = sc.lineInteger<size_t>("face count");
+  if (!sc.atLineEnd(true)) sc.lineInteger<size_t>("edge count");
+  sc.expectLineEnd(true, "after the counts 'nVertices nFaces nEdges'");
+  // Each vertex line takes at least 6 bytes ("0 0 0\n"), each face line 8 ("3 0 1 2\n").
+  size_t left = size_t(sc.end() - sc.position());
+  if (nV > left / 6 || nF > (left - 6 * nV) / 8) {
+    sc.fail("the counts declare " + std::to_string(nV) + " vertices and " + std::to_string(nF) +
+            " faces, more than the remaining " + std::to_string(left) + " bytes can hold");
+  }
+}
+
+// Positions the scanner on the counts, past the header keyword if there is one.
+void readHeader(TextScanner& sc) {
+  if (sc.atLineEnd(true) && !nextDataLine(sc)) throwFileError(sc.source(), "file is empty");
+  const char* start = sc.position();
+  std::string_view keyword = sc.token();
+  size_t unusedCount;
+  if (parseInteger(keyword.data(), keyword.data() + keyword.size(), unusedCount)) {
+    // No keyword (it is optional): this line already holds the counts.
+    sc.rewindTo(start);
+    return;
+  }
+  if (!isOffKeyword(keyword)) {
+    if (keyword.find("OFF") != std::string_view::npos)
+      sc.fail("unsupported OFF variant " + quoteToken(keyword) + " (only 3D [ST][C][N]OFF is read)");
+    sc.fail("not an OFF file: expected the keyword OFF (or COFF, NOFF, ...), found " + quoteToken(keyword));
+  }
+  if (sc.atLineEnd(true)) {
+    if (!nextDataLine(sc)) sc.fail("unexpected end of file: expected the vertex and face counts");
+    return;
+  }
+  const char* afterKeyword = sc.position();
+  if (sc.token() == "BINARY") sc.fail("binary OFF is not supported");
+  sc.rewindTo(afterKeyword);
+}
+
+} // namespace
+
+void readOff(const char* data, size_t size, const std::string& source, SimplePolygonMesh& out) {
+  out.clear();
+  if (size == 0) throwFileError(source, "file is empty");
+  TextScanner sc(data, data + size, source);
+  readHeader(sc);
+  size_t nV, nF;
+  readCounts(sc, nV, nF);
+  if (nV == 0) sc.fail("the OFF file declares no vertices");
+
+  out.vertexCoordinates.resize(nV);
+  for (size_t i = 0; i < nV; i++) {
+    if (!nextDataLine(sc)) {
+      sc.fail("unexpected end of file: " + std::to_string(i) + " of " + std::to_string(nV) + " vertices read");
+    }
+    Vector3& p = out.vertexCoordinates[i];
+    p.x = sc.lineDouble("x coordinate");
+    p.y = sc.lineDouble("y coordinate");
+    p.z = sc.lineDouble("z coordinate");
+    sc.skipNumbersToLineEnd(true, "vertex value (after x y z only numbers such as colours may follow)");
+  }
+
+  out.polygons.resize(nF);
+  for (size_t i = 0; i < nF; i++) {
+    if (!nextDataLine(sc)) {
+      sc.fail("unexpected end of file: " + std::to_string(i) + " of " + std::to_string(nF) + " faces read");
+    }
+    size_t degree = sc.lineInteger<size_t>("face vertex count");
+    if (degree < 3) sc.fail("face with " + std::to_string(degree) + " vertices (at least 3 are needed)");
+    if (degree > size_t(sc.end() - sc.position()) / 2) {
+      sc.fail("face vertex count " + std::to_string(degree) + " exceeds the rest of the file");
+    }
+    std::vector<size_t>& face = out.polygons[i];
+    face.resize(degree);
+    for (size_t& v : face) {
+      v = sc.lineInteger<size_t>("vertex index");
+      if (v >= nV) {
+        sc.fail("vertex index " + std::to_string(v) + " is out of range (the file has " + std::to_string(nV) +
+                " vertices; OFF indices start at 0)");
+      }
+    }
+    sc.skipNumbersToLineEnd(true, "face value (after the indices only numbers such as colours may follow)");
+  }
+
+  if (nextDataLine(sc)) sc.fail("unexpected data " + quoteToken(sc.token()) + " after the last face");
+}
+
+void writeOff(const SimplePolygonMesh& mesh, std::ostream& os) {
+  checkWritable(mesh, "writeOff");
+  OutputBuffer out(os);
+  out.put("OFF\n");
+  out.putUnsigned(mesh.nVertices());
+  out.put(' ');
+  out.putUnsigned(mesh.nFaces());
+  out.put(" 0\n");
+  for (const Vector3& p : mesh.vertexCoordinates) {
+    out.putDouble(p.x);
+    out.put(' ');
+    out.putDouble(p.y);
+    out.put(' ');
+    out.putDouble(p.z);
+    out.put('\n');
+  }
+  for (const std::vector<size_t>& face : mesh.polygons) {
+    out.putUnsigned(face.size());
+    for (size_t v : face) {
+      out.put(' ');
+      out.putUnsigned(v);
+    }
+    out.put('\n');
+  }
+  out.finish();
+}
+
+} // namespace io
+} // namespace surface
+} // namespace geometrycentral

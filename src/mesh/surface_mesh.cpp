@@ -1,0 +1,627 @@
+// SurfaceMesh: construction of general meshes, topological queries, copies and validation.
+
+#include "geometrycentral/surface/manifold_surface_mesh.h"
+#include "geometrycentral/surface/surface_mesh.h"
+
+#include "mesh/index_grouping.h"
+
+#include <algorithm>
+#include <iostream>
+#include <numeric>
+#include <sstream>
+
+namespace geometrycentral {
+namespace surface {
+
+namespace {
+
+// Union-find with path halving, for component counts.
+struct DisjointSets {
+  std::vector<size_t> parent;
+  explicit DisjointSets(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), size_t(0)); }
+  size_t find(size_t x) {
+    while (parent[x] != x) {
+      parent[x] = parent[parent[x]];
+      x = parent[x];
+    }
+    return x;
+  }
+  void merge(size_t a, size_t b) { parent[find(a)] = find(b); }
+};
+
+} // namespace
+
+size_t SurfaceMesh::validatePolygons(const std::vector<std::vector<size_t>>& polygons) {
+  size_t nCornersTotal = 0;
+  size_t maxIndex = 0;
+  for (size_t f = 0; f < polygons.size(); f++) {
+    const std::vector<size_t>& poly = polygons[f];
+    if (poly.size() < 3) {
+      throw std::runtime_error("face " + std::to_string(f) + " has " + std::to_string(poly.size()) +
+                               " vertices; a face needs at least 3");
+    }
+    nCornersTotal += poly.size();
+    for (size_t v : poly) maxIndex = std::max(maxIndex, v);
+    // A repeated vertex: small faces compare pairwise, large ones sort a copy.
+    bool repeated = false;
+    size_t repeatedVertex = 0;
+    if (poly.size() <= 16) {
+      for (size_t i = 0; i < poly.size() && !repeated; i++) {
+        for (size_t j = i + 1; j < poly.size(); j++) {
+          if (poly[i] == poly[j]) {
+            repeated = true;
+            repeatedVertex = poly[i];
+            break;
+          }
+        }
+      }
+    } else {
+      std::vector<size_t> sorted(poly);
+      std::sort(sorted.begin(), sorted.end());
+      auto it = std::adjacent_find(sorted.begin(), sorted.end());
+      if (it != sorted.end()) {
+        repeated = true;
+        repeatedVertex = *it;
+      }
+    }
+    if (repeated) {
+      throw std::runtime_error("face " + std::to_string(f) + " repeats vertex " + std::to_string(repeatedVertex) +
+                               " (a degenerate face; SimplePolygonMesh::stripFacesWithDuplicateVertices removes such faces)");
+    }
+  }
+  if (polygons.empty()) return 0;
+  // Every vertex must be referenced, so no valid index exceeds the corner count; checking this
+  // first keeps a huge index from allocating a huge vertex array.
+  if (maxIndex >= nCornersTotal) {
+    throw std::runtime_error("vertex index " + std::to_string(maxIndex) +
+                             " is out of range: the faces reference at most " + std::to_string(nCornersTotal) +
+                             " distinct vertices, so some vertex below it is unreferenced");
+  }
+  size_t nV = maxIndex + 1;
+  std::vector<char> used(nV, 0);
+  for (const std::vector<size_t>& poly : polygons) {
+    for (size_t v : poly) used[v] = 1;
+  }
+  for (size_t v = 0; v < nV; v++) {
+    if (!used[v]) {
+      throw std::runtime_error("vertex " + std::to_string(v) +
+                               " is not referenced by any face (SimplePolygonMesh::stripUnusedVertices removes such vertices)");
+    }
+  }
+  return nV;
+}
+
+SurfaceMesh::SurfaceMesh(bool useImplicitTwin) : useImplicitTwinFlag(useImplicitTwin) {}
+
+SurfaceMesh::SurfaceMesh(const std::vector<std::vector<size_t>>& polygons,
+                         const std::vector<std::vector<std::tuple<size_t, size_t>>>& twins)
+    : SurfaceMesh(polygons) {
+  if (!twins.empty()) {
+    throw std::runtime_error("SurfaceMesh(polygons, twins): explicit twins are not implemented for general meshes");
+  }
+}
+
+SurfaceMesh::SurfaceMesh(const std::vector<std::vector<size_t>>& polygons) : useImplicitTwinFlag(false) {
+  const size_t nV = validatePolygons(polygons);
+  const size_t nF = polygons.size();
+
+  // Halfedges face by face, side by side: the halfedge of side s of face f is offset(f) + s.
+  size_t nH = 0;
+  for (const auto& poly : polygons) nH += poly.size();
+  heNextArr.resize(nH);
+  heVertexArr.resize(nH);
+  heFaceArr.resize(nH);
+  fHalfedgeArr.resize(nF);
+  size_t h = 0;
+  for (size_t f = 0; f < nF; f++) {
+    const auto& poly = polygons[f];
+    fHalfedgeArr[f] = h;
+    for (size_t s = 0; s < poly.size(); s++) {
+      heVertexArr[h + s] = poly[s];
+      heFaceArr[h + s] = f;
+      heNextArr[h + s] = h + (s + 1) % poly.size();
+    }
+    h += poly.size();
+  }
+  auto tipOf = [&](size_t he) { return heVertexArr[heNextArr[he]]; };
+
+  // Edges: halfedges grouped by their lower endpoint, then by the higher one. Within a group the
+  // halfedges form the sibling cycle in index order; the first is the edge's halfedge, and edges
+  // are numbered in the order of their first halfedge.
+  heEdgeArr.resize(nH);
+  heSiblingArr.resize(nH);
+  {
+    detail::IndexGroups byLow =
+        detail::groupByKey(nH, nV, [&](size_t he) { return std::min(heVertexArr[he], tipOf(he)); });
+    auto highOf = [&](size_t he) { return std::max(heVertexArr[he], tipOf(he)); };
+    for (size_t v = 0; v < nV; v++) {
+      auto first = byLow.items.begin() + byLow.begin(v), last = byLow.items.begin() + byLow.end(v);
+      std::sort(first, last, [&](size_t a, size_t b) {
+        size_t ha = highOf(a), hb = highOf(b);
+        return ha != hb ? ha < hb : a < b;
+      });
+      for (auto groupStart = first; groupStart != last;) {
+        auto groupEnd = groupStart;
+        while (groupEnd != last && highOf(*groupEnd) == highOf(*groupStart)) ++groupEnd;
+        for (auto it = groupStart; it != groupEnd; ++it) {
+          heEdgeArr[*it] = *groupStart; // the group's first halfedge, for now
+          heSiblingArr[*it] = (it + 1 == groupEnd) ? *groupStart : *(it + 1);
+        }
+        groupStart = groupEnd;
+      }
+    }
+  }
+  for (size_t he = 0; he < nH; he++) {
+    if (heEdgeArr[he] == he) {
+      eHalfedgeArr.push_back(he);
+      heEdgeArr[he] = eHalfedgeArr.size() - 1;
+    } else {
+      heEdgeArr[he] = heEdgeArr[heEdgeArr[he]]; // the first halfedge already holds its edge index
+    }
+  }
+  heOrientArr.resize(nH);
+  for (size_t he = 0; he < nH; he++) {
+    heOrientArr[he] = heVertexArr[he] == heVertexArr[eHalfedgeArr[heEdgeArr[he]]];
+  }
+
+  // Circular outgoing and incoming lists per vertex, in halfedge index order. v.halfedge() is the
+  // last outgoing halfedge: the one at v's last corner in input order.
+  heVertOutNextArr.resize(nH);
+  heVertInNextArr.resize(nH);
+  vHeOutStartArr.assign(nV, INVALID_IND);
+  vHeInStartArr.assign(nV, INVALID_IND);
+  vHalfedgeArr.assign(nV, INVALID_IND);
+  std::vector<size_t> lastIn(nV, INVALID_IND);
+  for (size_t he = 0; he < nH; he++) {
+    size_t tail = heVertexArr[he], tip = tipOf(he);
+    if (vHalfedgeArr[tail] == INVALID_IND) {
+      vHeOutStartArr[tail] = he;
+    } else {
+      heVertOutNextArr[vHalfedgeArr[tail]] = he;
+    }
+    vHalfedgeArr[tail] = he;
+    if (lastIn[tip] == INVALID_IND) {
+      vHeInStartArr[tip] = he;
+    } else {
+      heVertInNextArr[lastIn[tip]] = he;
+    }
+    lastIn[tip] = he;
+  }
+  for (size_t v = 0; v < nV; v++) {
+    heVertOutNextArr[vHalfedgeArr[v]] = vHeOutStartArr[v];
+    heVertInNextArr[lastIn[v]] = vHeInStartArr[v];
+  }
+
+  nHalfedgesCount = nH;
+  nInteriorHalfedgesCount = nH;
+  nVerticesCount = nV;
+  nEdgesCount = eHalfedgeArr.size();
+  nEdgesCapacityCount = nEdgesCount;
+  nFacesCount = nF;
+  nFacesFillCount = nF;
+}
+
+SurfaceMesh::~SurfaceMesh() {
+  // Detach every container still pointing at this mesh (callbacks erase nothing while we iterate).
+  std::list<std::function<void()>> callbacks;
+  callbacks.swap(meshDeleteCallbackList);
+  for (auto& f : callbacks) f();
+}
+
+// ---- Counts and properties
+
+size_t SurfaceMesh::nInteriorVertices() {
+  size_t n = 0;
+  for (Vertex v : vertices()) n += v.isBoundary() ? 0 : 1;
+  return n;
+}
+
+bool SurfaceMesh::hasBoundary() {
+  for (Edge e : edges()) {
+    if (e.isBoundary()) return true;
+  }
+  return false;
+}
+
+bool SurfaceMesh::isTriangular() {
+  for (Face f : faces()) {
+    if (!f.isTriangle()) return false;
+  }
+  return true;
+}
+
+int SurfaceMesh::eulerCharacteristic() const {
+  return static_cast<int>(nVerticesCount) - static_cast<int>(nEdgesCount) + static_cast<int>(nFacesCount) +
+         static_cast<int>(nBoundaryLoopsCount);
+}
+
+int SurfaceMesh::genus() const {
+  SurfaceMesh& self = const_cast<SurfaceMesh&>(*this); // ranges are non-const; nothing is modified
+  int nBoundaryCurves = static_cast<int>(nBoundaryLoopsCount);
+  if (!useImplicitTwinFlag) {
+    // Pieces of the boundary-edge graph stand in for boundary loops.
+    DisjointSets sets(nVerticesIndexSize());
+    std::vector<char> onBoundary(nVerticesIndexSize(), 0);
+    for (Edge e : self.edges()) {
+      if (!e.isBoundary()) continue;
+      size_t a = e.firstVertex().getIndex(), b = e.secondVertex().getIndex();
+      onBoundary[a] = onBoundary[b] = 1;
+      sets.merge(a, b);
+    }
+    nBoundaryCurves = 0;
+    for (size_t v = 0; v < onBoundary.size(); v++) nBoundaryCurves += (onBoundary[v] && sets.find(v) == v) ? 1 : 0;
+  }
+  int chiOpen = static_cast<int>(nVerticesCount) - static_cast<int>(nEdgesCount) + static_cast<int>(nFacesCount);
+  int nComponents = static_cast<int>(nConnectedComponents());
+  return (2 * nComponents - nBoundaryCurves - chiOpen) / 2;
+}
+
+size_t SurfaceMesh::nConnectedComponents() const {
+  SurfaceMesh& self = const_cast<SurfaceMesh&>(*this);
+  DisjointSets sets(nVerticesIndexSize());
+  for (Edge e : self.edges()) sets.merge(e.firstVertex().getIndex(), e.secondVertex().getIndex());
+  size_t n = 0;
+  for (Vertex v : self.vertices()) n += sets.find(v.getIndex()) == v.getIndex() ? 1 : 0;
+  return n;
+}
+
+bool SurfaceMesh::isEdgeManifold() {
+  for (Edge e : edges()) {
+    if (!e.isManifold()) return false;
+  }
+  return true;
+}
+
+bool SurfaceMesh::isManifold() {
+  if (!isEdgeManifold()) return false;
+  for (Vertex v : vertices()) {
+    if (!v.isManifold()) return false;
+  }
+  return true;
+}
+
+bool SurfaceMesh::isOriented() {
+  for (Edge e : edges()) {
+    if (!e.isManifold() || !e.isOriented()) return false;
+  }
+  return true;
+}
+
+VertexData<bool> SurfaceMesh::getVertexBoundaryStatus() {
+  VertexData<bool> out(*this, false);
+  for (Vertex v : vertices()) out[v] = v.isBoundary();
+  return out;
+}
+VertexData<bool> SurfaceMesh::getVertexManifoldStatus() {
+  VertexData<bool> out(*this, false);
+  for (Vertex v : vertices()) out[v] = v.isManifold();
+  return out;
+}
+EdgeData<bool> SurfaceMesh::getEdgeManifoldStatus() {
+  EdgeData<bool> out(*this, false);
+  for (Edge e : edges()) out[e] = e.isManifold();
+  return out;
+}
+EdgeData<bool> SurfaceMesh::getEdgeOrientedStatus() {
+  EdgeData<bool> out(*this, false);
+  for (Edge e : edges()) out[e] = e.isManifold() && e.isOriented();
+  return out;
+}
+
+// ---- Vertex and edge predicates that need more than one array lookup
+
+bool Vertex::isBoundary() const {
+  if (mesh->usesImplicitTwin()) return !halfedge().twin().isInterior();
+  for (Edge e : adjacentEdges()) {
+    if (e.isBoundary()) return true;
+  }
+  return false;
+}
+
+bool Vertex::isManifold() const {
+  if (mesh->usesImplicitTwin()) return true;
+  for (Edge e : adjacentEdges()) {
+    if (!e.isManifold()) return false;
+  }
+  return mesh->vertexFacesFormOneFan(ind);
+}
+
+bool Vertex::isManifoldAndOriented() const {
+  if (mesh->usesImplicitTwin()) return true;
+  size_t deg = degree();
+  Halfedge start = halfedge(), h = start;
+  for (size_t i = 0; i < deg; i++) {
+    h = h.twin().next();
+    if (h.vertex() != *this) return false;
+    if (h == start) return i + 1 == deg;
+  }
+  return false;
+}
+
+bool SurfaceMesh::vertexFacesFormOneFan(size_t v) const {
+  // Faces around v, joined through the edges incident to v; one fan means one group.
+  std::vector<size_t> fanFaces;
+  Vertex vert(const_cast<SurfaceMesh*>(this), v);
+  for (Face f : vert.adjacentFaces()) fanFaces.push_back(f.getIndex());
+  std::sort(fanFaces.begin(), fanFaces.end());
+  fanFaces.erase(std::unique(fanFaces.begin(), fanFaces.end()), fanFaces.end());
+  auto localIndex = [&](size_t f) {
+    return static_cast<size_t>(std::lower_bound(fanFaces.begin(), fanFaces.end(), f) - fanFaces.begin());
+  };
+  DisjointSets sets(fanFaces.size());
+  for (Edge e : vert.adjacentEdges()) {
+    size_t firstFace = INVALID_IND;
+    for (Face f : e.adjacentFaces()) {
+      if (firstFace == INVALID_IND) {
+        firstFace = localIndex(f.getIndex());
+      } else {
+        sets.merge(firstFace, localIndex(f.getIndex()));
+      }
+    }
+  }
+  size_t nGroups = 0;
+  for (size_t i = 0; i < fanFaces.size(); i++) nGroups += sets.find(i) == i ? 1 : 0;
+  return nGroups <= 1;
+}
+
+std::array<Halfedge, 4> Edge::diamondBoundary() const {
+  Halfedge h = halfedge();
+  Halfedge s = h.sibling();
+  GC_SAFETY_ASSERT(!isBoundary(), "diamondBoundary: edge is on the boundary");
+  GC_SAFETY_ASSERT(s.sibling() == h && s != h, "diamondBoundary: edge is not manifold");
+  GC_SAFETY_ASSERT(h.face().isTriangle() && s.face().isTriangle(), "diamondBoundary: faces must be triangular");
+  return {{h.next(), h.next().next(), s.next(), s.next().next()}};
+}
+
+// ---- Indices
+
+namespace {
+template <typename E, typename Range>
+MeshData<E, size_t> denseIndices(SurfaceMesh& mesh, Range range) {
+  MeshData<E, size_t> out(mesh, INVALID_IND);
+  size_t i = 0;
+  for (E e : range) out[e] = i++;
+  return out;
+}
+} // namespace
+
+VertexData<size_t> SurfaceMesh::getVertexIndices() { return denseIndices<Vertex>(*this, vertices()); }
+HalfedgeData<size_t> SurfaceMesh::getHalfedgeIndices() { return denseIndices<Halfedge>(*this, halfedges()); }
+CornerData<size_t> SurfaceMesh::getCornerIndices() { return denseIndices<Corner>(*this, corners()); }
+EdgeData<size_t> SurfaceMesh::getEdgeIndices() { return denseIndices<Edge>(*this, edges()); }
+FaceData<size_t> SurfaceMesh::getFaceIndices() { return denseIndices<Face>(*this, faces()); }
+BoundaryLoopData<size_t> SurfaceMesh::getBoundaryLoopIndices() {
+  return denseIndices<BoundaryLoop>(*this, boundaryLoops());
+}
+VertexData<size_t> SurfaceMesh::getInteriorVertexIndices() {
+  VertexData<size_t> out(*this, INVALID_IND);
+  size_t i = 0;
+  for (Vertex v : vertices()) {
+    if (!v.isBoundary()) out[v] = i++;
+  }
+  return out;
+}
+
+std::vector<std::vector<size_t>> SurfaceMesh::getFaceVertexList() {
+  VertexData<size_t> vInd = getVertexIndices();
+  std::vector<std::vector<size_t>> out;
+  out.reserve(nFaces());
+  for (Face f : faces()) {
+    std::vector<size_t> poly;
+    for (Vertex v : f.adjacentVertices()) poly.push_back(vInd[v]);
+    out.push_back(std::move(poly));
+  }
+  return out;
+}
+
+Edge SurfaceMesh::connectingEdge(Vertex a, Vertex b) {
+  for (Halfedge h : a.outgoingHalfedges()) {
+    if (h.tipVertex() == b) return h.edge();
+  }
+  for (Halfedge h : a.incomingHalfedges()) {
+    if (h.tailVertex() == b) return h.edge();
+  }
+  return Edge();
+}
+
+void SurfaceMesh::printStatistics() const {
+  std::cout << "SurfaceMesh (" << (useImplicitTwinFlag ? "manifold" : "general") << "): " << nVerticesCount
+            << " vertices, " << nHalfedgesCount << " halfedges (" << nInteriorHalfedgesCount << " interior), "
+            << nEdgesCount << " edges, " << nFacesCount << " faces, " << nBoundaryLoopsCount << " boundary loops"
+            << std::endl;
+}
+
+// ---- Copies and conversion
+
+void SurfaceMesh::copyArraysTo(SurfaceMesh& target) const {
+  target.heNextArr = heNextArr;
+  target.heVertexArr = heVertexArr;
+  target.heFaceArr = heFaceArr;
+  target.heEdgeArr = heEdgeArr;
+  target.heSiblingArr = heSiblingArr;
+  target.heOrientArr = heOrientArr;
+  target.heVertOutNextArr = heVertOutNextArr;
+  target.heVertInNextArr = heVertInNextArr;
+  target.vHeOutStartArr = vHeOutStartArr;
+  target.vHeInStartArr = vHeInStartArr;
+  target.eHalfedgeArr = eHalfedgeArr;
+  target.vHalfedgeArr = vHalfedgeArr;
+  target.fHalfedgeArr = fHalfedgeArr;
+  target.useImplicitTwinFlag = useImplicitTwinFlag;
+  target.nHalfedgesCount = nHalfedgesCount;
+  target.nInteriorHalfedgesCount = nInteriorHalfedgesCount;
+  target.nVerticesCount = nVerticesCount;
+  target.nEdgesCount = nEdgesCount;
+  target.nEdgesCapacityCount = nEdgesCapacityCount;
+  target.nFacesCount = nFacesCount;
+  target.nFacesFillCount = nFacesFillCount;
+  target.nBoundaryLoopsCount = nBoundaryLoopsCount;
+  target.nBoundaryLoopsFillCount = nBoundaryLoopsFillCount;
+}
+
+std::unique_ptr<SurfaceMesh> SurfaceMesh::copy() const { return copyToSurfaceMesh(); }
+
+std::unique_ptr<SurfaceMesh> SurfaceMesh::copyToSurfaceMesh() const {
+  std::unique_ptr<SurfaceMesh> out(new SurfaceMesh(false));
+  copyArraysTo(*out);
+  return out;
+}
+
+std::unique_ptr<ManifoldSurfaceMesh> SurfaceMesh::toManifoldMesh() {
+  if (!isManifold() || !isOriented()) {
+    throw std::runtime_error("toManifoldMesh: the mesh is not " +
+                             std::string(!isManifold() ? "manifold" : "consistently oriented"));
+  }
+  // Side s of face f is halfedge fHalfedge(f) + s on a general mesh; its glued side is its sibling.
+  std::vector<std::vector<std::tuple<size_t, size_t>>> twins(nFaces());
+  for (Face f : faces()) {
+    for (Halfedge h : f.adjacentHalfedges()) {
+      Halfedge s = h.sibling();
+      if (s == h) {
+        twins[f.getIndex()].emplace_back(INVALID_IND, INVALID_IND);
+      } else {
+        size_t g = s.face().getIndex();
+        twins[f.getIndex()].emplace_back(g, s.getIndex() - fHalfedgeArr[g]);
+      }
+    }
+  }
+  return std::unique_ptr<ManifoldSurfaceMesh>(new ManifoldSurfaceMesh(getFaceVertexList(), twins));
+}
+
+// ---- Validation
+
+void SurfaceMesh::validateConnectivity() {
+  auto fail = [](const std::string& msg) { throw std::logic_error("validateConnectivity: " + msg); };
+  auto name = [](const std::string& kind, size_t i) { return kind + " " + std::to_string(i); };
+  const size_t nHCap = heNextArr.size();
+
+  size_t nLiveHalfedges = 0, nLiveInterior = 0;
+  for (Halfedge h : halfedges()) {
+    nLiveHalfedges++;
+    size_t i = h.getIndex();
+    if (heNextArr[i] >= nHCap || h.next().isDead()) fail(name("halfedge", i) + " has an invalid next()");
+    if (heVertexArr[i] >= vHalfedgeArr.size() || h.vertex().isDead()) fail(name("halfedge", i) + " has an invalid vertex()");
+    if (h.twin().getIndex() >= nHCap || h.twin().isDead()) fail(name("halfedge", i) + " has an invalid twin()");
+    if (h.edge().getIndex() >= nEdgesCapacity() || h.edge().isDead()) fail(name("halfedge", i) + " has an invalid edge()");
+    if (h.isInterior()) {
+      nLiveInterior++;
+      if (h.face().getIndex() >= nFacesFillCount || h.face().isDead()) fail(name("halfedge", i) + " has an invalid face()");
+    } else if (!h.face().isBoundaryLoop()) {
+      fail(name("exterior halfedge", i) + " does not point to a boundary loop");
+    }
+    if (h.next().face() != h.face()) fail(name("halfedge", i) + ": next() lies in another face");
+    // Twin / sibling: the same edge, the same pair of endpoints.
+    Halfedge t = h.twin();
+    if (t.edge() != h.edge()) fail(name("halfedge", i) + ": twin() is on another edge");
+    std::array<size_t, 2> ends{h.tailVertex().getIndex(), h.tipVertex().getIndex()};
+    std::array<size_t, 2> tEnds{t.tailVertex().getIndex(), t.tipVertex().getIndex()};
+    if (useImplicitTwinFlag) {
+      if (t == h || t.twin() != h) fail(name("halfedge", i) + ": twin() is not an involution");
+      if (tEnds[0] != ends[1] || tEnds[1] != ends[0]) fail(name("halfedge", i) + ": twin() does not reverse it");
+    } else {
+      std::sort(ends.begin(), ends.end());
+      std::sort(tEnds.begin(), tEnds.end());
+      if (ends != tEnds) fail(name("halfedge", i) + ": sibling() joins other vertices");
+      if (h.orientation() != (h.vertex() == h.edge().halfedge().vertex()))
+        fail(name("halfedge", i) + " has a wrong orientation()");
+    }
+    // The sibling cycle contains the edge's halfedge.
+    bool found = false;
+    Halfedge s = h;
+    for (size_t k = 0; k <= nHCap; k++) {
+      if (s == h.edge().halfedge()) found = true;
+      s = s.sibling();
+      if (s == h) break;
+      if (k == nHCap) fail(name("halfedge", i) + ": sibling cycle does not close");
+    }
+    if (!found) fail(name("halfedge", i) + ": its edge's halfedge() is not in its sibling cycle");
+  }
+  if (nLiveHalfedges != nHalfedgesCount) fail("halfedge count mismatch");
+  if (nLiveInterior != nInteriorHalfedgesCount) fail("interior halfedge count mismatch");
+
+  size_t nLiveFaces = 0;
+  for (Face f : faces()) {
+    nLiveFaces++;
+    Halfedge h = f.halfedge();
+    if (h.getIndex() >= nHCap || h.isDead() || h.face() != f) fail(name("face", f.getIndex()) + ": halfedge() is not in it");
+    size_t k = 0;
+    Halfedge g = h;
+    do {
+      if (g.face() != f) fail(name("face", f.getIndex()) + ": its cycle leaves the face");
+      g = g.next();
+      if (++k > nHCap) fail(name("face", f.getIndex()) + ": next() cycle does not close");
+    } while (g != h);
+    if (k < 3) fail(name("face", f.getIndex()) + " has fewer than 3 sides");
+  }
+  if (nLiveFaces != nFacesCount) fail("face count mismatch");
+
+  size_t nLiveEdges = 0;
+  for (Edge e : edges()) {
+    nLiveEdges++;
+    if (e.halfedge().isDead() || e.halfedge().edge() != e) fail(name("edge", e.getIndex()) + ": halfedge() is not on it");
+  }
+  if (nLiveEdges != nEdgesCount) fail("edge count mismatch");
+
+  size_t nLiveVertices = 0;
+  for (Vertex v : vertices()) {
+    nLiveVertices++;
+    Halfedge h = v.halfedge();
+    if (h.getIndex() >= nHCap || h.isDead() || h.vertex() != v) fail(name("vertex", v.getIndex()) + ": halfedge() does not leave it");
+    if (useImplicitTwinFlag && v.isBoundary() && h.twin().isInterior())
+      fail(name("boundary vertex", v.getIndex()) + ": halfedge() is not the boundary one");
+    size_t k = 0;
+    for (Halfedge g : v.outgoingHalfedges()) {
+      if (g.vertex() != v) fail(name("vertex", v.getIndex()) + ": outgoing walk leaves the vertex");
+      if (++k > nHCap) fail(name("vertex", v.getIndex()) + ": outgoing walk does not close");
+    }
+    k = 0;
+    for (Halfedge g : v.incomingHalfedges()) {
+      if (g.tipVertex() != v) fail(name("vertex", v.getIndex()) + ": incoming walk does not arrive at the vertex");
+      if (++k > nHCap) fail(name("vertex", v.getIndex()) + ": incoming walk does not close");
+    }
+  }
+  if (nLiveVertices != nVerticesCount) fail("vertex count mismatch");
+  // Every halfedge is in its tail's outgoing walk exactly once.
+  std::vector<size_t> seen(nHCap, 0);
+  for (Vertex v : vertices()) {
+    for (Halfedge g : v.outgoingHalfedges()) seen[g.getIndex()]++;
+  }
+  for (Halfedge h : halfedges()) {
+    if (seen[h.getIndex()] != 1) fail(name("halfedge", h.getIndex()) + " is not exactly once in its vertex's outgoing walk");
+  }
+
+  size_t nLiveLoops = 0;
+  for (BoundaryLoop bl : boundaryLoops()) {
+    nLiveLoops++;
+    Halfedge h = bl.halfedge();
+    size_t k = 0;
+    Halfedge g = h;
+    do {
+      if (g.isInterior() || g.face() != bl.asFace()) fail(name("boundary loop", bl.getIndex()) + " contains a foreign halfedge");
+      g = g.next();
+      if (++k > nHCap) fail(name("boundary loop", bl.getIndex()) + ": cycle does not close");
+    } while (g != h);
+  }
+  if (nLiveLoops != nBoundaryLoopsCount) fail("boundary loop count mismatch");
+}
+
+} // namespace surface
+} // namespace geometrycentral
+
+// ---- Printing
+
+namespace gcs = geometrycentral::surface;
+namespace std {
+std::ostream& operator<<(std::ostream& out, const gcs::Vertex& e) { return out << "v_" << e.getIndex(); }
+std::ostream& operator<<(std::ostream& out, const gcs::Halfedge& e) { return out << "he_" << e.getIndex(); }
+std::ostream& operator<<(std::ostream& out, const gcs::Corner& e) { return out << "c_" << e.getIndex(); }
+std::ostream& operator<<(std::ostream& out, const gcs::Edge& e) { return out << "e_" << e.getIndex(); }
+std::ostream& operator<<(std::ostream& out, const gcs::Face& e) { return out << "f_" << e.getIndex(); }
+std::ostream& operator<<(std::ostream& out, const gcs::BoundaryLoop& e) { return out << "bl_" << e.getIndex(); }
+std::string to_string(const gcs::Vertex& e) { return "v_" + std::to_string(e.getIndex()); }
+std::string to_string(const gcs::Halfedge& e) { return "he_" + std::to_string(e.getIndex()); }
+std::string to_string(const gcs::Corner& e) { return "c_" + std::to_string(e.getIndex()); }
+std::string to_string(const gcs::Edge& e) { return "e_" + std::to_string(e.getIndex()); }
+std::string to_string(const gcs::Face& e) { return "f_" + std::to_string(e.getIndex()); }
+std::string to_string(const gcs::BoundaryLoop& e) { return "bl_" + std::to_string(e.getIndex()); }
+} // namespace std

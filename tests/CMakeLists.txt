@@ -1,0 +1,13 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test binary; every tests/*_test.cpp is part of it.
+file(GLOB MESHQ_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(meshq_tests ${MESHQ_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/test_support.cpp)
+target_link_libraries(meshq_tests PRIVATE meshq GTest::gtest GTest::gtest_main)
+target_include_directories(meshq_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# Real meshes live beside the repository; tests that need them skip when they are absent.
+target_compile_definitions(meshq_tests PRIVATE
+  MESHQ_SHARED_MESH_DIR="${PROJECT_SOURCE_DIR}/../shared/meshes"
+  MESHQ_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(meshq_tests DISCOVERY_TIMEOUT 60)
