@@ -3,7 +3,8 @@ include(GoogleTest)
 
 # One test binary; every tests/*_test.cpp is part of it.
 file(GLOB MESHQ_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-add_executable(meshq_tests ${MESHQ_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/test_support.cpp)
+add_executable(meshq_tests ${MESHQ_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/test_support.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/reference_dump.cpp)
 target_link_libraries(meshq_tests PRIVATE meshq GTest::gtest GTest::gtest_main)
 target_include_directories(meshq_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # Real meshes live beside the repository; tests that need them skip when they are absent.

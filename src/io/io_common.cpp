@@ -3,6 +3,7 @@
 #include "io/mesh_formats.h"
 #include "io/text_scanner.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -122,6 +123,31 @@ std::string detectMeshType(const std::string& filename) {
   }
   throwFileError(filename, "cannot detect the mesh type from the extension " + quoteToken("." + ext) +
                                " (expected .obj, .ply, .off or .stl)");
+}
+
+void checkWritable(const SimplePolygonMesh& mesh, const char* writer) {
+  const size_t nV = mesh.nVertices();
+  for (size_t f = 0; f < mesh.nFaces(); f++) {
+    for (size_t v : mesh.polygons[f]) {
+      if (v >= nV) {
+        throw std::runtime_error(std::string(writer) + ": face " + std::to_string(f) + " has vertex index " +
+                                 std::to_string(v) + " but the mesh has " + std::to_string(nV) + " vertices");
+      }
+    }
+  }
+  if (!mesh.hasParameterization()) return;
+  if (mesh.paramCoordinates.size() != mesh.nFaces()) {
+    throw std::runtime_error(std::string(writer) + ": paramCoordinates has " +
+                             std::to_string(mesh.paramCoordinates.size()) + " entries but the mesh has " +
+                             std::to_string(mesh.nFaces()) + " faces");
+  }
+  for (size_t f = 0; f < mesh.nFaces(); f++) {
+    if (mesh.paramCoordinates[f].size() != mesh.polygons[f].size()) {
+      throw std::runtime_error(std::string(writer) + ": face " + std::to_string(f) + " has " +
+                               std::to_string(mesh.polygons[f].size()) + " corners but " +
+                               std::to_string(mesh.paramCoordinates[f].size()) + " UVs");
+    }
+  }
 }
 
 void readMesh(const char* data, size_t size, const std::string& type, const std::string& source,

@@ -58,29 +58,34 @@ ObjRecord classify(std::string_view keyword) {
   return ObjRecord::Unknown;
 }
 
-// The keyword of the line starting at p: the characters after leading blanks up to the next blank
-// or newline; empty for blank lines and comment lines.
-std::string_view lineKeyword(const char* p, const char* end) {
-  while (p != end && isBlank(*p)) p++;
-  if (p == end || *p == '#') return {};
-  const char* start = p;
-  while (p != end && !isSpace(*p)) p++;
-  return std::string_view(start, size_t(p - start));
-}
-
 struct Counts {
   size_t newlines = 0, v = 0, vt = 0, vn = 0, f = 0;
 };
 
+// Whether the keyword at p (which ends at a blank, a newline or `end`) is exactly `word`.
+inline bool keywordIs(const char* p, const char* end, const char* word, size_t length) {
+  return size_t(end - p) >= length && std::memcmp(p, word, length) == 0 &&
+         (size_t(end - p) == length || isSpace(p[length]));
+}
+
+// Counts lines and v / vt / vn / f records. A record's keyword is what classify() sees: the
+// characters after leading blanks up to the next blank or newline.
 Counts countChunk(const char* p, const char* end) {
   Counts c;
   while (p != end) {
-    switch (classify(lineKeyword(p, end))) {
-    case ObjRecord::Vertex: c.v++; break;
-    case ObjRecord::TexCoord: c.vt++; break;
-    case ObjRecord::Normal: c.vn++; break;
-    case ObjRecord::Face: c.f++; break;
-    default: break;
+    while (p != end && isBlank(*p)) p++;
+    if (p != end) {
+      if (*p == 'v') {
+        if (keywordIs(p, end, "v", 1)) {
+          c.v++;
+        } else if (keywordIs(p, end, "vt", 2)) {
+          c.vt++;
+        } else if (keywordIs(p, end, "vn", 2)) {
+          c.vn++;
+        }
+      } else if (keywordIs(p, end, "f", 1)) {
+        c.f++;
+      }
     }
     const void* nl = std::memchr(p, '\n', size_t(end - p));
     if (nl == nullptr) break;
@@ -219,8 +224,9 @@ private:
     const char* p = tok.data();
     const char* end = p + tok.size();
     while (true) {
-      const char* slash = static_cast<const char*>(std::memchr(p, '/', size_t(end - p)));
-      const char* fieldEnd = slash ? slash : end;
+      const char* fieldEnd = p;
+      while (fieldEnd != end && *fieldEnd != '/') fieldEnd++;
+      const bool slash = fieldEnd != end;
       if (fieldEnd != p) {
         fields[field] = resolveIndex(p, fieldEnd, readSoFar[field], totals[field], names[field], tok);
       } else if (field == 0) {
@@ -228,7 +234,7 @@ private:
       }
       if (!slash) break;
       if (++field == 3) sc_.fail("face corner " + quoteToken(tok) + " has more than three '/'-separated fields");
-      p = slash + 1;
+      p = fieldEnd + 1;
     }
   }
 
@@ -268,13 +274,14 @@ void assembleUVs(const std::vector<ChunkUVs>& chunkUVs, const std::vector<Vector
   bool any = false;
   for (const ChunkUVs& c : chunkUVs) any = any || !c.faces.empty();
   if (!any) return;
-  size_t nF = mesh.polygons.size();
+  const size_t nF = mesh.polygons.size();
+  const bool parallel = chunkUVs.size() > 1;
   mesh.paramCoordinates.resize(nF);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (parallel)
   for (long long f = 0; f < static_cast<long long>(nF); f++) {
     mesh.paramCoordinates[f].assign(mesh.polygons[f].size(), Vector2{0., 0.});
   }
-#pragma omp parallel for schedule(dynamic, 1)
+#pragma omp parallel for schedule(dynamic, 1) if (parallel)
   for (long long c = 0; c < static_cast<long long>(chunkUVs.size()); c++) {
     const ChunkUVs& chunk = chunkUVs[c];
     size_t corner = 0;
@@ -298,7 +305,7 @@ void readObj(const char* data, size_t size, const std::string& source, SimplePol
 
   // Pass 1: count records per chunk.
   std::vector<Counts> counts(nChunks);
-#pragma omp parallel for schedule(dynamic, 1)
+#pragma omp parallel for schedule(dynamic, 1) if (nChunks > 1)
   for (long long c = 0; c < static_cast<long long>(nChunks); c++) counts[c] = countChunk(starts[c], starts[c + 1]);
 
   std::vector<ChunkBase> bases(nChunks);
@@ -318,7 +325,7 @@ void readObj(const char* data, size_t size, const std::string& source, SimplePol
   // Pass 2: parse every chunk into place; keep each chunk's first error.
   std::vector<ChunkUVs> chunkUVs(nChunks);
   std::vector<std::exception_ptr> errors(nChunks);
-#pragma omp parallel for schedule(dynamic, 1)
+#pragma omp parallel for schedule(dynamic, 1) if (nChunks > 1)
   for (long long c = 0; c < static_cast<long long>(nChunks); c++) {
     try {
       TextScanner scanner(starts[c], starts[c + 1], source, bases[c].line);
@@ -338,6 +345,7 @@ void readObj(const char* data, size_t size, const std::string& source, SimplePol
 }
 
 void writeObj(const SimplePolygonMesh& mesh, std::ostream& os) {
+  checkWritable(mesh, "writeObj");
   OutputBuffer out(os);
   out.put("# Mesh written by meshq\n#  vertices: ");
   out.putUnsigned(mesh.nVertices());
@@ -354,15 +362,7 @@ void writeObj(const SimplePolygonMesh& mesh, std::ostream& os) {
     out.put('\n');
   }
   const bool withUVs = mesh.hasParameterization();
-  if (withUVs && mesh.paramCoordinates.size() != mesh.polygons.size()) {
-    throw std::runtime_error("writeObj: paramCoordinates has " + std::to_string(mesh.paramCoordinates.size()) +
-                             " entries but the mesh has " + std::to_string(mesh.nFaces()) + " faces");
-  }
   for (size_t f = 0; withUVs && f < mesh.nFaces(); f++) {
-    if (mesh.paramCoordinates[f].size() != mesh.polygons[f].size()) {
-      throw std::runtime_error("writeObj: face " + std::to_string(f) + " has " + std::to_string(mesh.polygons[f].size()) +
-                               " corners but " + std::to_string(mesh.paramCoordinates[f].size()) + " UVs");
-    }
     for (const Vector2& uv : mesh.paramCoordinates[f]) {
       out.put("vt ");
       out.putDouble(uv.x);

@@ -80,11 +80,18 @@ void checkUVShape(const SimplePolygonMesh& mesh, const char* caller) {
 } // namespace
 
 void SimplePolygonMesh::mergeIdenticalVertices() {
-  // Sort vertex ids by position (ties by id), so each run of equal positions starts at its first
-  // occurrence; then number the distinct positions in order of first occurrence.
+  // Sort the ids of vertices by position (ties by id), so each run of equal positions starts at its
+  // first occurrence; then number the distinct positions in order of first occurrence. Vertices with
+  // a NaN coordinate equal nothing and are kept as they are.
   const size_t nV = vertexCoordinates.size();
-  std::vector<size_t> order(nV);
-  std::iota(order.begin(), order.end(), size_t(0));
+  std::vector<size_t> representative(nV); // first occurrence of each vertex's position
+  std::iota(representative.begin(), representative.end(), size_t(0));
+  std::vector<size_t> order;
+  order.reserve(nV);
+  for (size_t v = 0; v < nV; v++) {
+    const Vector3& p = vertexCoordinates[v];
+    if (!std::isnan(p.x) && !std::isnan(p.y) && !std::isnan(p.z)) order.push_back(v);
+  }
   std::sort(order.begin(), order.end(), [&](size_t a, size_t b) {
     const Vector3& pa = vertexCoordinates[a];
     const Vector3& pb = vertexCoordinates[b];
@@ -92,10 +99,10 @@ void SimplePolygonMesh::mergeIdenticalVertices() {
     if (positionLess(pb, pa)) return false;
     return a < b;
   });
-  std::vector<size_t> representative(nV); // first occurrence of each vertex's position
-  for (size_t i = 0; i < nV; i++) {
-    bool sameAsPrevious = i > 0 && vertexCoordinates[order[i]] == vertexCoordinates[order[i - 1]];
-    representative[order[i]] = sameAsPrevious ? representative[order[i - 1]] : order[i];
+  for (size_t i = 1; i < order.size(); i++) {
+    if (vertexCoordinates[order[i]] == vertexCoordinates[order[i - 1]]) {
+      representative[order[i]] = representative[order[i - 1]];
+    }
   }
   std::vector<size_t> newIndex(nV, INVALID_IND);
   std::vector<Vector3> merged;

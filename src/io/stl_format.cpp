@@ -66,7 +66,7 @@ bool startsWithSolid(const char* data, size_t size) {
          (size_t(end - p) == 5 || isSpace(p[5]));
 }
 
-void readBinaryStl(const char* data, size_t size, const std::string& source, SimplePolygonMesh& out) {
+void readBinaryStl(const char* data, const std::string& source, SimplePolygonMesh& out) {
   const unsigned char* bytes = reinterpret_cast<const unsigned char*>(data);
   size_t count = readUint32LE(bytes + 80);
   if (count == 0) throwOffsetError(source, 80, "the binary STL file contains no triangles");
@@ -168,7 +168,7 @@ void readStl(const char* data, size_t size, const std::string& source, SimplePol
   if (size == 0) throwFileError(source, "file is empty");
   try {
     if (binarySizeMatches(data, size)) {
-      readBinaryStl(data, size, source, out);
+      readBinaryStl(data, source, out);
     } else if (startsWithSolid(data, size)) {
       readAsciiStl(data, size, source, out);
     } else if (size < binaryHeaderBytes) {

@@ -57,12 +57,35 @@ inline bool parseFiniteDouble(const char* first, const char* last, double& value
   return r.ec == std::errc() && r.ptr == last && std::isfinite(value);
 }
 
-// Parses an integer of type Int filling [first, last) exactly; false on junk or overflow.
+// Parses a decimal integer of type Int filling [first, last) exactly (an optional sign, then
+// digits); false on junk or overflow. A plain loop: much faster than from_chars for short indices.
 template <typename Int>
 bool parseInteger(const char* first, const char* last, Int& value) {
-  if (first != last && *first == '+' && last - first > 1 && first[1] != '-') first++;
-  std::from_chars_result r = std::from_chars(first, last, value);
-  return r.ec == std::errc() && r.ptr == last;
+  static_assert(std::is_integral<Int>::value, "integer type expected");
+  bool negative = false;
+  if (first != last && (*first == '+' || *first == '-')) {
+    negative = *first == '-';
+    first++;
+  }
+  if (first == last) return false;
+  constexpr unsigned long long maxMagnitude = std::numeric_limits<unsigned long long>::max();
+  unsigned long long magnitude = 0;
+  for (; first != last; first++) {
+    unsigned digit = unsigned(*first) - unsigned('0');
+    if (digit > 9) return false;
+    if (magnitude > (maxMagnitude - digit) / 10) return false;
+    magnitude = magnitude * 10 + digit;
+  }
+  if (negative) {
+    if (!std::is_signed<Int>::value) return magnitude == 0 ? (value = 0, true) : false;
+    // |min| = max + 1 for two's complement types.
+    if (magnitude > static_cast<unsigned long long>(std::numeric_limits<Int>::max()) + 1) return false;
+    value = static_cast<Int>(0 - magnitude);
+    return true;
+  }
+  if (magnitude > static_cast<unsigned long long>(std::numeric_limits<Int>::max())) return false;
+  value = static_cast<Int>(magnitude);
+  return true;
 }
 
 class TextScanner {
@@ -93,6 +116,11 @@ public:
   }
   // Moves past the next '\n'; false (and at end) when there is none.
   bool nextLine() {
+    if (p_ != end_ && *p_ == '\n') { // common case: the record was read up to its newline
+      p_++;
+      line_++;
+      return true;
+    }
     const void* nl = std::memchr(p_, '\n', size_t(end_ - p_));
     if (nl == nullptr) {
       p_ = end_;
@@ -155,9 +183,18 @@ public:
 
   // Parses the token at the current position as a finite number.
   double finiteDouble(const char* what) {
+    // Fast path: from_chars straight from the buffer, accepted when it ends at a separator.
+    const char* q = p_;
+    if (q != end_ && *q == '+' && end_ - q > 1 && q[1] != '-' && q[1] != '+') q++;
+    double value;
+    std::from_chars_result r = std::from_chars(q, end_, value, std::chars_format::general);
+    if (r.ec == std::errc() && (r.ptr == end_ || isSpace(*r.ptr)) && std::isfinite(value)) {
+      p_ = r.ptr;
+      return value;
+    }
+    // Slow path: the whole token, for underflow and for a precise message.
     const char* start = p_;
     std::string_view tok = token();
-    double value;
     if (tok.empty()) fail(std::string("missing ") + what);
     if (!parseFiniteDouble(start, p_, value)) {
       fail(std::string("invalid ") + what + " " + quoteToken(tok) +

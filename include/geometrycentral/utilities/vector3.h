@@ -116,24 +116,24 @@ inline double angleInPlane(const Vector3& u, const Vector3& v, const Vector3& no
 }
 
 inline Vector3 Vector3::rotateAround(Vector3 axis, double theta) const {
-  Vector3 a = unit(axis);
-  Vector3 parallel = dot(*this, a) * a;
+  Vector3 a = geometrycentral::unit(axis);
+  Vector3 parallel = geometrycentral::dot(*this, a) * a;
   Vector3 perp = *this - parallel;
   if (perp.norm2() == 0.) return parallel;
-  Vector3 perpUnit = unit(perp);
-  Vector3 side = cross(a, perpUnit);
+  Vector3 perpUnit = geometrycentral::unit(perp);
+  Vector3 side = geometrycentral::cross(a, perpUnit);
   double len = perp.norm();
   return parallel + len * (std::cos(theta) * perpUnit + std::sin(theta) * side);
 }
 
-inline Vector3 Vector3::removeComponent(const Vector3& unitDir) const { return *this - unitDir * dot(unitDir, *this); }
+inline Vector3 Vector3::removeComponent(const Vector3& unitDir) const { return *this - unitDir * geometrycentral::dot(unitDir, *this); }
 
 inline std::array<Vector3, 2> Vector3::buildTangentBasis() const {
-  Vector3 n = unit(*this);
+  Vector3 n = geometrycentral::unit(*this);
   Vector3 t{1., 0., 0.};
-  if (std::fabs(dot(t, n)) > 0.9) t = Vector3{0., 1., 0.};
-  Vector3 basisX = unit(cross(t, n));
-  Vector3 basisY = unit(cross(n, basisX));
+  if (std::fabs(geometrycentral::dot(t, n)) > 0.9) t = Vector3{0., 1., 0.};
+  Vector3 basisX = geometrycentral::unit(geometrycentral::cross(t, n));
+  Vector3 basisY = geometrycentral::unit(geometrycentral::cross(n, basisX));
   return {{basisX, basisY}};
 }
 

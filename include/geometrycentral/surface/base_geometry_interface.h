@@ -1,0 +1,55 @@
+#pragma once
+// BaseGeometryInterface: the root of the geometry hierarchy. It owns the managed-cache machinery
+// (see utilities/dependent_quantity.h) and the index quantities, dense 0-based numberings of the
+// mesh elements that sparse operators use for their rows and columns.
+//
+// Cache semantics: requireQ() counts a user and computes Q if needed; unrequireQ() below zero
+// throws std::logic_error; refreshQuantities() marks every quantity stale and recomputes the
+// required ones (call it after editing positions or lengths); purgeQuantities() frees every
+// computed quantity nobody requires.
+
+#include "geometrycentral/surface/surface_mesh.h"
+#include "geometrycentral/utilities/dependent_quantity.h"
+
+#include <mutex>
+#include <vector>
+
+namespace geometrycentral {
+namespace surface {
+
+class BaseGeometryInterface {
+protected:
+  BaseGeometryInterface(SurfaceMesh& mesh);
+
+public:
+  virtual ~BaseGeometryInterface();
+  BaseGeometryInterface(const BaseGeometryInterface&) = delete;
+  BaseGeometryInterface& operator=(const BaseGeometryInterface&) = delete;
+  BaseGeometryInterface(BaseGeometryInterface&&) = delete;
+  BaseGeometryInterface& operator=(BaseGeometryInterface&&) = delete;
+
+  SurfaceMesh& mesh;
+
+  // Recomputes every required quantity from the current input; unrequired ones become stale.
+  virtual void refreshQuantities();
+  // Frees every computed quantity that is not required.
+  virtual void purgeQuantities();
+
+protected:
+  // Every quantity node, in declaration order (base, intrinsic, extrinsic, embedded).
+  std::vector<DependentQuantity*> quantities;
+  std::recursive_mutex cacheMutex;
+
+  // ---- Indices: dense numberings equal to the mesh's get*Indices().
+  GC_DECLARE_QUANTITY(VertexData<size_t>, vertexIndices, VertexIndices)
+  // Dense over interior vertices, INVALID_IND on boundary vertices.
+  GC_DECLARE_QUANTITY(VertexData<size_t>, interiorVertexIndices, InteriorVertexIndices)
+  GC_DECLARE_QUANTITY(HalfedgeData<size_t>, halfedgeIndices, HalfedgeIndices)
+  GC_DECLARE_QUANTITY(CornerData<size_t>, cornerIndices, CornerIndices)
+  GC_DECLARE_QUANTITY(EdgeData<size_t>, edgeIndices, EdgeIndices)
+  GC_DECLARE_QUANTITY(FaceData<size_t>, faceIndices, FaceIndices)
+  GC_DECLARE_QUANTITY(BoundaryLoopData<size_t>, boundaryLoopIndices, BoundaryLoopIndices)
+};
+
+} // namespace surface
+} // namespace geometrycentral

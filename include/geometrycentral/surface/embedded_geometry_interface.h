@@ -1,0 +1,79 @@
+#pragma once
+// EmbeddedGeometryInterface: quantities of a surface with vertex positions in R³ — normals,
+// tangent bases, mean-curvature normals and the polygon-mesh operators — plus overrides that
+// compute lengths, areas, angles, cotan weights and dihedral angles directly from positions
+// (these work on polygons where the intrinsic versions need triangles).
+
+#include "geometrycentral/surface/extrinsic_geometry_interface.h"
+#include "geometrycentral/utilities/vector3.h"
+
+#include <array>
+
+namespace geometrycentral {
+namespace surface {
+
+class EmbeddedGeometryInterface : public ExtrinsicGeometryInterface {
+protected:
+  EmbeddedGeometryInterface(SurfaceMesh& mesh);
+
+public:
+  virtual ~EmbeddedGeometryInterface() {}
+
+  using TangentBasis = std::array<Vector3, 2>;
+
+  void requirePolygonDECOperators() { polygonDECOperatorsQ.require(); }
+  void unrequirePolygonDECOperators() { polygonDECOperatorsQ.unrequire(); }
+
+  // The positions p_v.
+  GC_DECLARE_ABSTRACT_QUANTITY(VertexData<Vector3>, vertexPositions, VertexPositions)
+  // unit(Σ over corners of (p_{i+1} − p_i) × (p_{i+2} − p_i)); a triangle uses its first corner.
+  GC_DECLARE_QUANTITY(FaceData<Vector3>, faceNormals, FaceNormals)
+  // unit(Σ over v's corners of θ_c n_f): angle-weighted.
+  GC_DECLARE_QUANTITY(VertexData<Vector3>, vertexNormals, VertexNormals)
+  // (X, Y) with X along f.halfedge() projected into the face, Y = n × X.
+  GC_DECLARE_QUANTITY(FaceData<TangentBasis>, faceTangentBasis, FaceTangentBasis)
+  // (X, Y) with X ≈ v.halfedge() projected onto the tangent plane, Y = N × X.
+  GC_DECLARE_QUANTITY(VertexData<TangentBasis>, vertexTangentBasis, VertexTangentBasis)
+  // ½ L P: ≈ H A* n, outward on convex shapes (triangles).
+  GC_DECLARE_QUANTITY(VertexData<Vector3>, vertexDualMeanCurvatureNormals, VertexDualMeanCurvatureNormals)
+
+  // ---- Polygon-mesh operators (any face degree).
+  // Bunge, Herholz, Kazhdan, Botsch: "Polygon Laplacian Made Simple", CGF 2020.
+  GC_DECLARE_QUANTITY(RealSparse, simplePolygonLaplacian, SimplePolygonLaplacian)
+  GC_DECLARE_QUANTITY(RealSparse, simplePolygonVertexGalerkinMassMatrix, SimplePolygonVertexGalerkinMassMatrix)
+  GC_DECLARE_QUANTITY(RealSparse, simplePolygonVertexLumpedMassMatrix, SimplePolygonVertexLumpedMassMatrix)
+  // de Goes, Butts, Desbrun: "Discrete Differential Operators on Polygonal Meshes", TOG 2020.
+  GC_DECLARE_QUANTITY(RealSparse, polygonLaplacian, PolygonLaplacian)
+  GC_DECLARE_QUANTITY(RealSparse, polygonGradientMatrix, PolygonGradientMatrix)
+  GC_DECLARE_QUANTITY(RealSparse, polygonDivergenceMatrix, PolygonDivergenceMatrix)
+  GC_DECLARE_QUANTITY(RealSparse, polygonVertexLumpedMassMatrix, PolygonVertexLumpedMassMatrix)
+  GC_DECLARE_QUANTITY(ComplexSparse, polygonVertexConnectionLaplacian, PolygonVertexConnectionLaplacian)
+  // Computed together by requirePolygonDECOperators().
+  RealSparse polygonD0, polygonD1, polygonHodge0, polygonHodge0Inverse, polygonHodge1, polygonHodge2,
+      polygonHodge2Inverse;
+
+protected:
+  // Overrides computed from positions.
+  void computeEdgeLengths() override;
+  void computeEdgeDihedralAngles() override;
+  void computeFaceAreas() override;
+  void computeCornerAngles() override;
+  void computeHalfedgeCotanWeights() override;
+  void computeEdgeCotanWeights() override;
+
+  virtual void computePolygonDECOperators();
+  DependentQuantity polygonDECOperatorsQ{[this]() { computePolygonDECOperators(); },
+                                         [this]() {
+                                           for (RealSparse* m : {&polygonD0, &polygonD1, &polygonHodge0,
+                                                                 &polygonHodge0Inverse, &polygonHodge1, &polygonHodge2,
+                                                                 &polygonHodge2Inverse})
+                                             *m = RealSparse();
+                                         },
+                                         quantities, cacheMutex};
+
+  // de Goes et al.'s stabilisation weight λ.
+  const double polygonLambda = 1.0;
+};
+
+} // namespace surface
+} // namespace geometrycentral

@@ -1,0 +1,115 @@
+#pragma once
+// The managed cache behind every geometry quantity.
+//
+// Each quantity is a node {compute function, computed flag, require count, clearable flag}
+// registered, in declaration order, in its geometry's list. require() counts a user and computes
+// on demand; ensureHave() computes a dependency without counting it; unrequire() below zero
+// throws std::logic_error. All cache operations of one geometry share one recursive mutex, so
+// several threads may require quantities and read computed ones concurrently.
+
+#include <Eigen/SparseCore>
+
+#include <atomic>
+#include <functional>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace geometrycentral {
+
+template <typename E, typename T>
+class MeshData;
+
+class DependentQuantity {
+public:
+  DependentQuantity(std::function<void()> evaluate, std::function<void()> clear,
+                    std::vector<DependentQuantity*>& registry, std::recursive_mutex& mutex)
+      : evaluateFunc(std::move(evaluate)), clearFunc(std::move(clear)), cacheMutex(&mutex) {
+    registry.push_back(this);
+  }
+  virtual ~DependentQuantity() = default;
+  DependentQuantity(const DependentQuantity&) = delete;
+  DependentQuantity& operator=(const DependentQuantity&) = delete;
+
+  // Computes the quantity if it is not computed, without counting a user.
+  void ensureHave() {
+    if (computed) return; // fast path for readers of an already-computed quantity
+    std::lock_guard<std::recursive_mutex> lock(*cacheMutex);
+    if (!computed) {
+      evaluateFunc();
+      computed = true;
+    }
+  }
+  void require() {
+    {
+      std::lock_guard<std::recursive_mutex> lock(*cacheMutex);
+      requireCount++;
+    }
+    ensureHave();
+  }
+  void unrequire() {
+    std::lock_guard<std::recursive_mutex> lock(*cacheMutex);
+    if (requireCount <= 0) throw std::logic_error("quantity unrequired more often than it was required");
+    requireCount--;
+  }
+  // Frees the buffer if no user holds it (double scalars are left as they are).
+  void clearIfNotRequired() {
+    if (requireCount <= 0 && clearable && computed) {
+      clearFunc();
+      computed = false;
+    }
+  }
+
+  std::function<void()> evaluateFunc;
+  std::function<void()> clearFunc;
+  std::recursive_mutex* cacheMutex;
+  std::atomic<bool> computed{false};
+  int requireCount = 0;
+  bool clearable = true;
+};
+
+// Empties a quantity's buffer.
+template <typename E, typename T>
+void clearQuantityBuffer(MeshData<E, T>& data) {
+  data.clear();
+}
+template <typename T>
+void clearQuantityBuffer(Eigen::SparseMatrix<T>& matrix) {
+  matrix = Eigen::SparseMatrix<T>();
+}
+inline void clearQuantityBuffer(double&) {}
+
+// A node that owns the clearing of one buffer of type D.
+template <typename D>
+class DependentQuantityD : public DependentQuantity {
+public:
+  DependentQuantityD(D* buffer, std::function<void()> evaluate, std::vector<DependentQuantity*>& registry,
+                     std::recursive_mutex& mutex)
+      : DependentQuantity(std::move(evaluate), [buffer]() { clearQuantityBuffer(*buffer); }, registry, mutex),
+        dataBuffer(buffer) {}
+  D* dataBuffer;
+};
+
+} // namespace geometrycentral
+
+// Declares a managed quantity inside a geometry class: the public member `name`, the public
+// require##Name() / unrequire##Name(), the protected node `name##Q` and the protected virtual
+// compute##Name(), which fills `name` (calling ensureHave() on the nodes it depends on).
+// Type must be a single token or an alias (no commas).
+#define GC_DECLARE_QUANTITY(Type, name, Name) GC_DECLARE_QUANTITY_IMPL(Type, name, Name, )
+// Same, with compute##Name() pure virtual: a quantity each realization must provide.
+#define GC_DECLARE_ABSTRACT_QUANTITY(Type, name, Name) GC_DECLARE_QUANTITY_IMPL(Type, name, Name, = 0)
+
+#define GC_DECLARE_QUANTITY_IMPL(Type, name, Name, pureSpecifier)                                                      \
+public:                                                                                                                \
+  Type name;                                                                                                           \
+  void require##Name() { name##Q.require(); }                                                                          \
+  void unrequire##Name() { name##Q.unrequire(); }                                                                      \
+                                                                                                                       \
+protected:                                                                                                             \
+  ::geometrycentral::DependentQuantityD<Type> name##Q{&name, [this]() { this->compute##Name(); }, quantities,         \
+                                                      cacheMutex};                                                     \
+  virtual void compute##Name() pureSpecifier;                                                                          \
+                                                                                                                       \
+public:

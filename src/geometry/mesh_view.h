@@ -1,0 +1,46 @@
+#pragma once
+// MeshView: plain pointers into a mesh's connectivity arrays, so quantity kernels are loops over
+// contiguous memory with no handle objects. Raw indices are dense because meshes are compressed.
+
+#include "geometrycentral/surface/surface_mesh.h"
+
+#include <cstddef>
+
+namespace geometrycentral {
+namespace surface {
+
+struct MeshView {
+  size_t nVertices, nHalfedges, nEdges, nFaces;
+  const size_t* heNext;
+  const size_t* heVertex;
+  const size_t* heFace;
+  const size_t* heEdge;    // general meshes only
+  const size_t* heSibling; // general meshes only
+  const size_t* vHalfedge;
+  const size_t* fHalfedge;
+  const size_t* eHalfedge; // general meshes only
+  bool implicitTwin;
+
+  explicit MeshView(const SurfaceMesh& mesh)
+      : nVertices(mesh.nVerticesCapacity()), nHalfedges(mesh.nHalfedgesCapacity()), nEdges(mesh.nEdgesCapacity()),
+        nFaces(mesh.nFacesCapacity()), heNext(mesh.rawHalfedgeNext().data()), heVertex(mesh.rawHalfedgeVertex().data()),
+        heFace(mesh.rawHalfedgeFace().data()), heEdge(mesh.rawHalfedgeEdge().data()),
+        heSibling(mesh.rawHalfedgeSibling().data()), vHalfedge(mesh.rawVertexHalfedge().data()),
+        fHalfedge(mesh.rawFaceHalfedge().data()), eHalfedge(mesh.rawEdgeHalfedge().data()),
+        implicitTwin(mesh.usesImplicitTwin()) {}
+
+  size_t tail(size_t h) const { return heVertex[h]; }
+  size_t tip(size_t h) const { return heVertex[heNext[h]]; }
+  size_t edge(size_t h) const { return implicitTwin ? h >> 1 : heEdge[h]; }
+  size_t twin(size_t h) const { return implicitTwin ? h ^ 1 : heSibling[h]; }
+  size_t edgeHalfedge(size_t e) const { return implicitTwin ? 2 * e : eHalfedge[e]; }
+  bool isInterior(size_t h) const { return !implicitTwin || heFace[h] < nFaces; }
+  // On a general mesh a boundary halfedge is its own sibling; on a manifold mesh its twin is exterior.
+  bool edgeIsBoundary(size_t e) const {
+    size_t h = edgeHalfedge(e);
+    return implicitTwin ? !isInterior(h ^ 1) : heSibling[h] == h;
+  }
+};
+
+} // namespace surface
+} // namespace geometrycentral

@@ -1,0 +1,32 @@
+#pragma once
+// Preconditions shared by the quantity kernels, with messages that name the quantity and element.
+
+#include "geometry/mesh_view.h"
+
+#include <stdexcept>
+#include <string>
+
+namespace geometrycentral {
+namespace surface {
+
+// Throws std::runtime_error("<quantity>: faces must be triangular (face f has degree d)").
+inline void requireTriangular(const MeshView& m, const char* quantity) {
+  for (size_t f = 0; f < m.nFaces; f++) {
+    size_t h = m.fHalfedge[f];
+    if (m.heNext[m.heNext[m.heNext[h]]] == h) continue;
+    size_t degree = 1;
+    for (size_t g = m.heNext[h]; g != h; g = m.heNext[g]) degree++;
+    throw std::runtime_error(std::string(quantity) + ": faces must be triangular (face " + std::to_string(f) +
+                             " has degree " + std::to_string(degree) + ")");
+  }
+}
+
+// Throws unless the mesh is a ManifoldSurfaceMesh (for quantities defined only there).
+inline void requireManifoldMesh(const MeshView& m, const char* quantity) {
+  if (!m.implicitTwin) {
+    throw std::runtime_error(std::string(quantity) + ": only defined on a ManifoldSurfaceMesh");
+  }
+}
+
+} // namespace surface
+} // namespace geometrycentral
