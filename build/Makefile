@@ -462,6 +462,30 @@ src/io/io_common.cpp.s:
 	$(MAKE) $(MAKESILENT) -f CMakeFiles/meshq.dir/build.make CMakeFiles/meshq.dir/src/io/io_common.cpp.s
 .PHONY : src/io/io_common.cpp.s
 
+src/io/meshio.o: src/io/meshio.cpp.o
+.PHONY : src/io/meshio.o
+
+# target to build an object file
+src/io/meshio.cpp.o:
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/meshq.dir/build.make CMakeFiles/meshq.dir/src/io/meshio.cpp.o
+.PHONY : src/io/meshio.cpp.o
+
+src/io/meshio.i: src/io/meshio.cpp.i
+.PHONY : src/io/meshio.i
+
+# target to preprocess a source file
+src/io/meshio.cpp.i:
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/meshq.dir/build.make CMakeFiles/meshq.dir/src/io/meshio.cpp.i
+.PHONY : src/io/meshio.cpp.i
+
+src/io/meshio.s: src/io/meshio.cpp.s
+.PHONY : src/io/meshio.s
+
+# target to generate assembly for a file
+src/io/meshio.cpp.s:
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/meshq.dir/build.make CMakeFiles/meshq.dir/src/io/meshio.cpp.s
+.PHONY : src/io/meshio.cpp.s
+
 src/io/obj_format.o: src/io/obj_format.cpp.o
 .PHONY : src/io/obj_format.o
 
@@ -750,6 +774,9 @@ help:
 	@echo "... src/io/io_common.o"
 	@echo "... src/io/io_common.i"
 	@echo "... src/io/io_common.s"
+	@echo "... src/io/meshio.o"
+	@echo "... src/io/meshio.i"
+	@echo "... src/io/meshio.s"
 	@echo "... src/io/obj_format.o"
 	@echo "... src/io/obj_format.i"
 	@echo "... src/io/obj_format.s"

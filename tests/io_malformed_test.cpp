@@ -15,14 +15,19 @@ struct BadInput {
   std::string what;  // a phrase the message must contain
 };
 
-std::string plyBinaryTriangle() {
+// A binary PLY with 3 float vertices and one face of `degree` int indices (0, 1, 2, 0, ...).
+const size_t plyHeaderBytes = 169;
+std::string plyBinaryFace(uint8_t degree = 3) {
   std::string file = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
                      "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  EXPECT_EQ(file.size(), plyHeaderBytes);
   for (float v : {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.f}) appendScalar<float>(file, v);
-  appendScalar<uint8_t>(file, 3);
-  for (int32_t i : {0, 1, 2}) appendScalar<int32_t>(file, i);
-  return file; // header 164 bytes, vertices end at 200, face record at 200..212
+  appendScalar<uint8_t>(file, degree); // the face record starts at plyHeaderBytes + 36
+  for (int32_t i = 0; i < degree; i++) appendScalar<int32_t>(file, i % 3);
+  return file;
 }
+
+std::string at(size_t offset) { return "byte offset " + std::to_string(offset); }
 
 std::string plyAscii(const std::string& faceHeader, const std::string& body) {
   return "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n" + faceHeader +
@@ -43,14 +48,17 @@ const std::string tri = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
 const std::string faceList = "element face 1\nproperty list uchar int vertex_indices\n";
 
 std::vector<BadInput> corpus() {
-  std::string truncatedPly = plyBinaryTriangle();
-  truncatedPly.resize(truncatedPly.size() - 5);
-  std::string nanPly = plyBinaryTriangle();
+  const size_t faceRecord = plyHeaderBytes + 36;
+  std::string truncatedPly = plyBinaryFace();
+  truncatedPly.resize(plyHeaderBytes + 20);
+  std::string truncatedQuadPly = plyBinaryFace(4);
+  truncatedQuadPly.resize(truncatedQuadPly.size() - 2);
+  std::string nanPly = plyBinaryFace();
   float nan = std::numeric_limits<float>::quiet_NaN();
-  std::memcpy(&nanPly[164 + 16], &nan, 4); // vertex 1, y
-  std::string badIndexPly = plyBinaryTriangle();
+  std::memcpy(&nanPly[plyHeaderBytes + 16], &nan, 4); // vertex 1, y
+  std::string badIndexPly = plyBinaryFace();
   badIndexPly[badIndexPly.size() - 4] = 9; // last index -> 9
-  std::string trailingPly = plyBinaryTriangle() + "xyz";
+  std::string trailingPly = plyBinaryFace() + "xyz";
   std::string longLine = "v 0 0 0\nv 1 0 0 " + std::string(5000000, '7') + "x\n";
   std::string longNumber = "v 0 0 0\nv 1 0 1" + std::string(3000000, '0') + "\nv 0 1 0\nf 1 2 3\n";
   std::string garbage;
@@ -74,7 +82,7 @@ std::vector<BadInput> corpus() {
        "only 2 read so far"},
       {"obj texture index out of range", "obj", tri + "vt 0 0\nf 1/1 2/2 3/1\n", "line 5", "texture coordinate index 2"},
       {"obj face with two vertices", "obj", tri + "f 1 2\n", "line 4", "at least 3"},
-      {"obj bad corner", "obj", tri + "f 1/2/3/4 2 3\n", "line 4", "more than three"},
+      {"obj bad corner", "obj", tri + "vt 0 0\nvn 0 0 1\nf 1/1/1/1 2 3\n", "line 6", "more than three"},
       {"obj unknown record", "obj", tri + "q 1 2 3\n", "line 4", "unknown OBJ record 'q'"},
       {"obj binary garbage", "obj", garbage, "line 1", "unknown OBJ record"},
       {"obj extremely long line", "obj", longLine, "line 2", "vertex value"},
@@ -85,10 +93,11 @@ std::vector<BadInput> corpus() {
       {"ply no end_header", "ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n", "", "end_header"},
       {"ply unknown type", "ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty real x\nend_header\n", "line 4",
        "unknown PLY property type 'real'"},
-      {"ply truncated binary", "ply", truncatedPly, "byte offset 201", "unexpected end of file"},
-      {"ply binary nan", "ply", nanPly, "byte offset 176", "non-finite"},
-      {"ply binary index out of range", "ply", badIndexPly, "byte offset 200", "vertex index 9 is out of range"},
-      {"ply trailing bytes", "ply", trailingPly, "byte offset 213", "3 unexpected bytes"},
+      {"ply truncated binary (vertices)", "ply", truncatedPly, "line 3", "truncated file or bad count"},
+      {"ply truncated binary (list)", "ply", truncatedQuadPly, at(faceRecord + 1), "exceeds the rest of the file"},
+      {"ply binary nan", "ply", nanPly, at(plyHeaderBytes + 12), "record 1 of 3: non-finite"},
+      {"ply binary index out of range", "ply", badIndexPly, at(faceRecord), "vertex index 9 is out of range"},
+      {"ply trailing bytes", "ply", trailingPly, at(faceRecord + 13), "3 unexpected bytes"},
       {"ply absurd vertex count", "ply",
        "ply\nformat binary_little_endian 1.0\nelement vertex 18446744073709551615\nproperty float x\n"
        "property float y\nproperty float z\nend_header\nabc",
@@ -96,16 +105,18 @@ std::vector<BadInput> corpus() {
       {"ply absurd face count", "ply",
        plyAscii("element face 4000000000\nproperty list uchar int vertex_indices\n", "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"),
        "line 7", "declares 4000000000 records"},
-      {"ply absurd list length", "ply", plyAscii(faceList, "0 0 0\n1 0 0\n0 1 0\n4000000000 0 1 2\n"), "line 12",
+      {"ply absurd list length", "ply", plyAscii(faceList, "0 0 0\n1 0 0\n0 1 0\n4000000000 0 1 2\n"), "line 13",
        "exceeds the rest of the file"},
-      {"ply wrong counts (too few records)", "ply", plyAscii(faceList, "0 0 0\n1 0 0\n0 1 0\n"), "line 11",
+      {"ply wrong counts (too few records)", "ply", plyAscii(faceList, "0 0 0\n1 0 0\n0 1 0\n"), "line 7",
+       "truncated file or bad count"},
+      {"ply wrong counts (short list)", "ply", plyAscii(faceList, "0 0 0\n1 0 0\n0 1 0\n4 0 1 2\n"), "line 14",
        "unexpected end of file"},
       {"ply wrong counts (too many records)", "ply", plyAscii(faceList, "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n3 0 1 2\n"),
-       "line 13", "after the last element"},
-      {"ply non-numeric", "ply", plyAscii(faceList, "0 0 0\n1 zero 0\n0 1 0\n3 0 1 2\n"), "line 10", "'zero'"},
-      {"ply ascii nan", "ply", plyAscii(faceList, "0 0 0\n1 0 0\n0 nan 0\n3 0 1 2\n"), "line 11", "NaN"},
-      {"ply face with 0 vertices", "ply", plyAscii(faceList, "0 0 0\n1 0 0\n0 1 0\n0\n"), "line 12", "face with 0"},
-      {"ply negative index", "ply", plyAscii(faceList, "0 0 0\n1 0 0\n0 1 0\n3 0 -1 2\n"), "line 12",
+       "line 14", "after the last element"},
+      {"ply non-numeric", "ply", plyAscii(faceList, "0 0 0\n1 zero 0\n0 1 0\n3 0 1 2\n"), "line 11", "'zero'"},
+      {"ply ascii nan", "ply", plyAscii(faceList, "0 0 0\n1 0 0\n0 nan 0\n3 0 1 2\n"), "line 12", "NaN"},
+      {"ply face with 0 vertices", "ply", plyAscii(faceList, "0 0 0\n1 0 0\n0 1 0\n0\n"), "line 13", "face with 0"},
+      {"ply negative index", "ply", plyAscii(faceList, "0 0 0\n1 0 0\n0 1 0\n3 0 -1 2\n"), "line 13",
        "vertex index -1"},
       {"ply float index list", "ply", plyAscii("element face 1\nproperty list uchar float vertex_indices\n", ""),
        "line 7", "list of integers"},
@@ -121,14 +132,14 @@ std::vector<BadInput> corpus() {
       {"off not off", "off", "HELLO\n3 1 0\n", "line 1", "not an OFF file"},
       {"off 4D", "off", "4OFF\n1 0 0\n0 0 0 0\n", "line 1", "unsupported OFF variant"},
       {"off binary", "off", "OFF BINARY\n", "line 1", "binary OFF"},
-      {"off too few vertices", "off", "OFF\n3 1 0\n0 0 0\n1 0 0\n", "line 4", "2 of 3 vertices"},
-      {"off too few faces", "off", "OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "line 6", "1 of 2 faces"},
+      {"off too few vertices", "off", "OFF\n3 1 0\n0 0 0\n1 0 0\n", "line 5", "2 of 3 vertices"},
+      {"off too few faces", "off", "OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "line 7", "1 of 2 faces"},
       {"off trailing data", "off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n3 0 1 2\n", "line 7", "after the last face"},
       {"off missing coordinate", "off", "OFF\n3 1 0\n0 0 0\n1 0\n0 1 0\n3 0 1 2\n", "line 4", "missing z coordinate"},
       {"off index out of range", "off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n", "line 6", "vertex index 3"},
       {"off negative index", "off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 -1 2\n", "line 6", "invalid vertex index"},
       {"off face with two vertices", "off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2 0 1\n", "line 6", "at least 3"},
-      {"off absurd counts", "off", "OFF\n999999999999 1 0\n0 0 0\n", "line 2", "more than the remaining"},
+      {"off absurd counts", "off", "OFF\n999999999999 1 0\n0 0 0\n", "line 4", "1 of 999999999999 vertices"},
       {"off inf", "off", "OFF\n3 1 0\n0 0 0\n1 0 -inf\n0 1 0\n3 0 1 2\n", "line 4", "NaN and infinite"},
       // ---- STL
       {"stl empty", "stl", "", "", "empty"},
@@ -144,11 +155,11 @@ std::vector<BadInput> corpus() {
        "solid s\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nvertex 1 1 0\nendloop\n"
        "endfacet\nendsolid\n",
        "line 7", "more than 3 vertices"},
-      {"stl ascii truncated", "stl", "solid s\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\n", "line 4",
+      {"stl ascii truncated", "stl", "solid s\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\n", "line 5",
        "unexpected end of file"},
       {"stl ascii no endsolid", "stl",
        "solid s\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\n",
-       "line 8", "missing 'endsolid'"},
+       "line 9", "missing 'endsolid'"},
       {"stl ascii non-numeric", "stl", "solid s\nfacet normal 0 0 1\nouter loop\nvertex 0 0 zero\n", "line 4", "'zero'"},
       {"stl ascii empty solid", "stl", "solid s\nendsolid s\n", "", "no facets"},
       {"stl binary garbage", "stl", garbage, "byte offset 80", "not a valid binary STL"},

@@ -44,7 +44,7 @@ inline std::string parseError(const std::string& content, const std::string& typ
 
 inline std::string writeToString(const SimplePolygonMesh& mesh, const std::string& type) {
   std::ostringstream out;
-  mesh.writeMesh(out, type);
+  io::writeMesh(mesh, out, type);
   return out.str();
 }
 

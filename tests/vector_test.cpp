@@ -1,4 +1,5 @@
 // Vector2 / Vector3 semantics (SPEC §2).
+#include "geometrycentral/utilities/utilities.h"
 #include "geometrycentral/utilities/vector2.h"
 #include "geometrycentral/utilities/vector3.h"
 
@@ -19,16 +20,16 @@ TEST(Vector2, IsPodAndComplex) {
   EXPECT_NEAR(q.x, 1., 1e-15);
   EXPECT_NEAR(q.y, 2., 1e-15);
   EXPECT_DOUBLE_EQ(Vector2::fromAngle(PI / 2).y, 1.);
-  EXPECT_NEAR(Vector2{0., 1.}.arg(), PI / 2, 1e-15);
+  EXPECT_NEAR((Vector2{0., 1.}.arg()), PI / 2, 1e-15);
   EXPECT_EQ(Vector2({1., 0.}).rotate90(), (Vector2{0., 1.}));
-  Vector2 cw = Vector2{1., 0.}.rotateCW(PI / 2);
+  Vector2 cw = (Vector2{1., 0.}).rotateCW(PI / 2);
   EXPECT_NEAR(cw.y, -1., 1e-15);
-  EXPECT_NEAR(Vector2{1., 0.}.rotate(PI / 2).y, -1., 1e-15); // deprecated rotate() is clockwise
-  EXPECT_NEAR(cross(Vector2{1., 0.}, Vector2{0., 1.}), 1., 0.);
-  EXPECT_NEAR(orientedAngle(Vector2{1., 0.}, Vector2{0., -1.}), -PI / 2, 1e-15);
+  EXPECT_NEAR((Vector2{1., 0.}.rotate(PI / 2).y), -1., 1e-15); // deprecated rotate() is clockwise
+  EXPECT_NEAR(cross(Vector2{1., 0.}, (Vector2{0., 1.})), 1., 0.);
+  EXPECT_NEAR((orientedAngle(Vector2{1., 0.}, Vector2{0., -1.})), -PI / 2, 1e-15);
   Vector2 inv = Vector2{0., 2.}.inv(); // 1/(2i) = −i/2
   EXPECT_NEAR(inv.y, -0.5, 1e-15);
-  EXPECT_NEAR(Vector2{0., 1.}.pow(2.).x, -1., 1e-15);
+  EXPECT_NEAR((Vector2{0., 1.}.pow(2.).x), -1., 1e-15);
   EXPECT_FALSE(Vector2::undefined().isDefined());
   EXPECT_FALSE(Vector2::infinity().isFinite());
   Vector2 z{3., 4.};
@@ -61,8 +62,8 @@ TEST(Vector3, IsPodAndGeometry) {
     Vector3 c = cross(basis[0], basis[1]);
     EXPECT_NEAR((c - unit(n)).norm(), 0., 1e-14); // right-handed
   }
-  EXPECT_NEAR(Vector3({1., 1., 0.}).removeComponent(x).x, 0., 0.);
-  EXPECT_NEAR(angle(x, Vector3{1., 1., 0.}), PI / 4, 1e-15);
+  EXPECT_NEAR((Vector3{1., 1., 0.}.removeComponent(x).x), 0., 0.);
+  EXPECT_NEAR((angle(x, Vector3{1., 1., 0.})), PI / 4, 1e-15);
   EXPECT_EQ(std::to_string(Vector3{1., 2., 3.}), "<1, 2, 3>");
   std::unordered_set<Vector3> set{x, y, x};
   EXPECT_EQ(set.size(), 2u);

@@ -186,6 +186,30 @@ meshq_tests/fast:
 	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/meshq_tests.dir/build.make tests/CMakeFiles/meshq_tests.dir/build
 .PHONY : meshq_tests/fast
 
+io_malformed_test.o: io_malformed_test.cpp.o
+.PHONY : io_malformed_test.o
+
+# target to build an object file
+io_malformed_test.cpp.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/meshq_tests.dir/build.make tests/CMakeFiles/meshq_tests.dir/io_malformed_test.cpp.o
+.PHONY : io_malformed_test.cpp.o
+
+io_malformed_test.i: io_malformed_test.cpp.i
+.PHONY : io_malformed_test.i
+
+# target to preprocess a source file
+io_malformed_test.cpp.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/meshq_tests.dir/build.make tests/CMakeFiles/meshq_tests.dir/io_malformed_test.cpp.i
+.PHONY : io_malformed_test.cpp.i
+
+io_malformed_test.s: io_malformed_test.cpp.s
+.PHONY : io_malformed_test.s
+
+# target to generate assembly for a file
+io_malformed_test.cpp.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/meshq_tests.dir/build.make tests/CMakeFiles/meshq_tests.dir/io_malformed_test.cpp.s
+.PHONY : io_malformed_test.cpp.s
+
 io_obj_test.o: io_obj_test.cpp.o
 .PHONY : io_obj_test.o
 
@@ -258,6 +282,54 @@ io_ply_test.cpp.s:
 	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/meshq_tests.dir/build.make tests/CMakeFiles/meshq_tests.dir/io_ply_test.cpp.s
 .PHONY : io_ply_test.cpp.s
 
+io_shared_meshes_test.o: io_shared_meshes_test.cpp.o
+.PHONY : io_shared_meshes_test.o
+
+# target to build an object file
+io_shared_meshes_test.cpp.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/meshq_tests.dir/build.make tests/CMakeFiles/meshq_tests.dir/io_shared_meshes_test.cpp.o
+.PHONY : io_shared_meshes_test.cpp.o
+
+io_shared_meshes_test.i: io_shared_meshes_test.cpp.i
+.PHONY : io_shared_meshes_test.i
+
+# target to preprocess a source file
+io_shared_meshes_test.cpp.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/meshq_tests.dir/build.make tests/CMakeFiles/meshq_tests.dir/io_shared_meshes_test.cpp.i
+.PHONY : io_shared_meshes_test.cpp.i
+
+io_shared_meshes_test.s: io_shared_meshes_test.cpp.s
+.PHONY : io_shared_meshes_test.s
+
+# target to generate assembly for a file
+io_shared_meshes_test.cpp.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/meshq_tests.dir/build.make tests/CMakeFiles/meshq_tests.dir/io_shared_meshes_test.cpp.s
+.PHONY : io_shared_meshes_test.cpp.s
+
+io_simple_polygon_mesh_test.o: io_simple_polygon_mesh_test.cpp.o
+.PHONY : io_simple_polygon_mesh_test.o
+
+# target to build an object file
+io_simple_polygon_mesh_test.cpp.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/meshq_tests.dir/build.make tests/CMakeFiles/meshq_tests.dir/io_simple_polygon_mesh_test.cpp.o
+.PHONY : io_simple_polygon_mesh_test.cpp.o
+
+io_simple_polygon_mesh_test.i: io_simple_polygon_mesh_test.cpp.i
+.PHONY : io_simple_polygon_mesh_test.i
+
+# target to preprocess a source file
+io_simple_polygon_mesh_test.cpp.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/meshq_tests.dir/build.make tests/CMakeFiles/meshq_tests.dir/io_simple_polygon_mesh_test.cpp.i
+.PHONY : io_simple_polygon_mesh_test.cpp.i
+
+io_simple_polygon_mesh_test.s: io_simple_polygon_mesh_test.cpp.s
+.PHONY : io_simple_polygon_mesh_test.s
+
+# target to generate assembly for a file
+io_simple_polygon_mesh_test.cpp.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/meshq_tests.dir/build.make tests/CMakeFiles/meshq_tests.dir/io_simple_polygon_mesh_test.cpp.s
+.PHONY : io_simple_polygon_mesh_test.cpp.s
+
 io_stl_test.o: io_stl_test.cpp.o
 .PHONY : io_stl_test.o
 
@@ -281,6 +353,78 @@ io_stl_test.s: io_stl_test.cpp.s
 io_stl_test.cpp.s:
 	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/meshq_tests.dir/build.make tests/CMakeFiles/meshq_tests.dir/io_stl_test.cpp.s
 .PHONY : io_stl_test.cpp.s
+
+mesh_construction_errors_test.o: mesh_construction_errors_test.cpp.o
+.PHONY : mesh_construction_errors_test.o
+
+# target to build an object file
+mesh_construction_errors_test.cpp.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/meshq_tests.dir/build.make tests/CMakeFiles/meshq_tests.dir/mesh_construction_errors_test.cpp.o
+.PHONY : mesh_construction_errors_test.cpp.o
+
+mesh_construction_errors_test.i: mesh_construction_errors_test.cpp.i
+.PHONY : mesh_construction_errors_test.i
+
+# target to preprocess a source file
+mesh_construction_errors_test.cpp.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/meshq_tests.dir/build.make tests/CMakeFiles/meshq_tests.dir/mesh_construction_errors_test.cpp.i
+.PHONY : mesh_construction_errors_test.cpp.i
+
+mesh_construction_errors_test.s: mesh_construction_errors_test.cpp.s
+.PHONY : mesh_construction_errors_test.s
+
+# target to generate assembly for a file
+mesh_construction_errors_test.cpp.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/meshq_tests.dir/build.make tests/CMakeFiles/meshq_tests.dir/mesh_construction_errors_test.cpp.s
+.PHONY : mesh_construction_errors_test.cpp.s
+
+mesh_data_test.o: mesh_data_test.cpp.o
+.PHONY : mesh_data_test.o
+
+# target to build an object file
+mesh_data_test.cpp.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/meshq_tests.dir/build.make tests/CMakeFiles/meshq_tests.dir/mesh_data_test.cpp.o
+.PHONY : mesh_data_test.cpp.o
+
+mesh_data_test.i: mesh_data_test.cpp.i
+.PHONY : mesh_data_test.i
+
+# target to preprocess a source file
+mesh_data_test.cpp.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/meshq_tests.dir/build.make tests/CMakeFiles/meshq_tests.dir/mesh_data_test.cpp.i
+.PHONY : mesh_data_test.cpp.i
+
+mesh_data_test.s: mesh_data_test.cpp.s
+.PHONY : mesh_data_test.s
+
+# target to generate assembly for a file
+mesh_data_test.cpp.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/meshq_tests.dir/build.make tests/CMakeFiles/meshq_tests.dir/mesh_data_test.cpp.s
+.PHONY : mesh_data_test.cpp.s
+
+mesh_topology_test.o: mesh_topology_test.cpp.o
+.PHONY : mesh_topology_test.o
+
+# target to build an object file
+mesh_topology_test.cpp.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/meshq_tests.dir/build.make tests/CMakeFiles/meshq_tests.dir/mesh_topology_test.cpp.o
+.PHONY : mesh_topology_test.cpp.o
+
+mesh_topology_test.i: mesh_topology_test.cpp.i
+.PHONY : mesh_topology_test.i
+
+# target to preprocess a source file
+mesh_topology_test.cpp.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/meshq_tests.dir/build.make tests/CMakeFiles/meshq_tests.dir/mesh_topology_test.cpp.i
+.PHONY : mesh_topology_test.cpp.i
+
+mesh_topology_test.s: mesh_topology_test.cpp.s
+.PHONY : mesh_topology_test.s
+
+# target to generate assembly for a file
+mesh_topology_test.cpp.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/meshq_tests.dir/build.make tests/CMakeFiles/meshq_tests.dir/mesh_topology_test.cpp.s
+.PHONY : mesh_topology_test.cpp.s
 
 reference_dump.o: reference_dump.cpp.o
 .PHONY : reference_dump.o
@@ -368,6 +512,9 @@ help:
 	@echo "... rebuild_cache"
 	@echo "... test"
 	@echo "... meshq_tests"
+	@echo "... io_malformed_test.o"
+	@echo "... io_malformed_test.i"
+	@echo "... io_malformed_test.s"
 	@echo "... io_obj_test.o"
 	@echo "... io_obj_test.i"
 	@echo "... io_obj_test.s"
@@ -377,9 +524,24 @@ help:
 	@echo "... io_ply_test.o"
 	@echo "... io_ply_test.i"
 	@echo "... io_ply_test.s"
+	@echo "... io_shared_meshes_test.o"
+	@echo "... io_shared_meshes_test.i"
+	@echo "... io_shared_meshes_test.s"
+	@echo "... io_simple_polygon_mesh_test.o"
+	@echo "... io_simple_polygon_mesh_test.i"
+	@echo "... io_simple_polygon_mesh_test.s"
 	@echo "... io_stl_test.o"
 	@echo "... io_stl_test.i"
 	@echo "... io_stl_test.s"
+	@echo "... mesh_construction_errors_test.o"
+	@echo "... mesh_construction_errors_test.i"
+	@echo "... mesh_construction_errors_test.s"
+	@echo "... mesh_data_test.o"
+	@echo "... mesh_data_test.i"
+	@echo "... mesh_data_test.s"
+	@echo "... mesh_topology_test.o"
+	@echo "... mesh_topology_test.i"
+	@echo "... mesh_topology_test.s"
 	@echo "... reference_dump.o"
 	@echo "... reference_dump.i"
 	@echo "... reference_dump.s"

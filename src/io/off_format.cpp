@@ -11,6 +11,8 @@
 #include "io/output_buffer.h"
 #include "io/text_scanner.h"
 
+#include <algorithm>
+
 namespace geometrycentral {
 namespace surface {
 namespace io {
@@ -35,18 +37,12 @@ bool nextDataLine(TextScanner& sc) {
   return true;
 }
 
-// Reads "nV nF [nE]" at the current position and checks them against the file size.
+// Reads "nV nF [nE]" at the current position.
 void readCounts(TextScanner& sc, size_t& nV, size_t& nF) {
   nV = sc.lineInteger<size_t>("vertex count");
   nF = sc.lineInteger<size_t>("face count");
   if (!sc.atLineEnd(true)) sc.lineInteger<size_t>("edge count");
   sc.expectLineEnd(true, "after the counts 'nVertices nFaces nEdges'");
-  // Each vertex line takes at least 6 bytes ("0 0 0\n"), each face line 8 ("3 0 1 2\n").
-  size_t left = size_t(sc.end() - sc.position());
-  if (nV > left / 6 || nF > (left - 6 * nV) / 8) {
-    sc.fail("the counts declare " + std::to_string(nV) + " vertices and " + std::to_string(nF) +
-            " faces, more than the remaining " + std::to_string(left) + " bytes can hold");
-  }
 }
 
 // Positions the scanner on the counts, past the header keyword if there is one.
@@ -85,19 +81,23 @@ void readOff(const char* data, size_t size, const std::string& source, SimplePol
   readCounts(sc, nV, nF);
   if (nV == 0) sc.fail("the OFF file declares no vertices");
 
-  out.vertexCoordinates.resize(nV);
+  // Reserve only what the rest of the file could hold (a vertex line takes at least 6 bytes,
+  // "0 0 0\n", a face line 8), so absurd counts cost nothing before they fail.
+  const size_t left = size_t(sc.end() - sc.position());
+  out.vertexCoordinates.reserve(std::min(nV, left / 6));
+  out.polygons.reserve(std::min(nF, left / 8));
   for (size_t i = 0; i < nV; i++) {
     if (!nextDataLine(sc)) {
       sc.fail("unexpected end of file: " + std::to_string(i) + " of " + std::to_string(nV) + " vertices read");
     }
-    Vector3& p = out.vertexCoordinates[i];
+    Vector3 p;
     p.x = sc.lineDouble("x coordinate");
     p.y = sc.lineDouble("y coordinate");
     p.z = sc.lineDouble("z coordinate");
     sc.skipNumbersToLineEnd(true, "vertex value (after x y z only numbers such as colours may follow)");
+    out.vertexCoordinates.push_back(p);
   }
 
-  out.polygons.resize(nF);
   for (size_t i = 0; i < nF; i++) {
     if (!nextDataLine(sc)) {
       sc.fail("unexpected end of file: " + std::to_string(i) + " of " + std::to_string(nF) + " faces read");
@@ -107,8 +107,7 @@ void readOff(const char* data, size_t size, const std::string& source, SimplePol
     if (degree > size_t(sc.end() - sc.position()) / 2) {
       sc.fail("face vertex count " + std::to_string(degree) + " exceeds the rest of the file");
     }
-    std::vector<size_t>& face = out.polygons[i];
-    face.resize(degree);
+    std::vector<size_t> face(degree);
     for (size_t& v : face) {
       v = sc.lineInteger<size_t>("vertex index");
       if (v >= nV) {
@@ -117,6 +116,7 @@ void readOff(const char* data, size_t size, const std::string& source, SimplePol
       }
     }
     sc.skipNumbersToLineEnd(true, "face value (after the indices only numbers such as colours may follow)");
+    out.polygons.push_back(std::move(face));
   }
 
   if (nextDataLine(sc)) sc.fail("unexpected data " + quoteToken(sc.token()) + " after the last face");

@@ -10,7 +10,8 @@
 //              alternating winding (degenerate stitching triangles are dropped), appended in
 //              element order after / before the face element's polygons
 // Before anything is allocated, the element counts are checked against the bytes left in the
-// file (each record needs a minimum size), so absurd counts fail fast.
+// file (each record needs a minimum size), so absurd counts fail fast; faces are reserved only as
+// far as the file could hold valid (3-vertex) faces.
 
 #include "io/mesh_formats.h"
 #include "io/output_buffer.h"
@@ -186,6 +187,7 @@ PlyHeader parseHeader(const char* data, size_t size, const std::string& source) 
       header.bodyLine = more ? sc.line() : line;
       return header;
     } else if (keyword.empty() && sc.atLineEnd(false)) {
+      if (sc.atEnd()) break;
       sc.fail("blank line in the PLY header");
     } else {
       sc.fail("unknown PLY header keyword " + quoteToken(keyword));
@@ -347,6 +349,13 @@ public:
         faceProps_(faceProps) {}
 
   void run() {
+    for (const PlyElement& e : header_.elements) {
+      if (e.name == "vertex") {
+        requireScalar(e, "x"), requireScalar(e, "y"), requireScalar(e, "z");
+      } else if (e.name == "face" || e.name == "tristrips") {
+        requireIndexList(e);
+      }
+    }
     checkCounts();
     for (const PlyElement& e : header_.elements) {
       if (e.name == "vertex") {
@@ -368,7 +377,7 @@ private:
     const size_t available = r_.remaining() + Reader::slackBytes;
     size_t needed = 0;
     for (const PlyElement& e : header_.elements) {
-      size_t minBytes = Reader::minRecordBytes(e, e.name == "face" ? 3 : 0);
+      size_t minBytes = Reader::minRecordBytes(e, 0);
       if (minBytes == 0) continue;
       if (e.count > (available - needed) / minBytes) {
         throwLineError(source_, e.headerLine,
@@ -477,8 +486,8 @@ private:
   void readFaces(const PlyElement& e) {
     size_t kList = requireIndexList(e);
     std::vector<std::vector<double>*> sinks = makeSinks(e, faceProps_, {kList});
-    const size_t first = mesh_.polygons.size();
-    mesh_.polygons.resize(first + size_t(e.count));
+    const size_t plausible = r_.remaining() / Reader::minRecordBytes(e, 3);
+    mesh_.polygons.reserve(mesh_.polygons.size() + std::min(size_t(e.count), plausible));
     std::vector<double> values(e.properties.size());
     std::vector<long long> list;
     for (size_t i = 0; i < e.count; i++) {
@@ -489,9 +498,9 @@ private:
                     " vertices (at least 3 are needed)",
                 where);
       }
-      std::vector<size_t>& face = mesh_.polygons[first + i];
-      face.resize(list.size());
+      std::vector<size_t> face(list.size());
       for (size_t j = 0; j < list.size(); j++) face[j] = checkedIndex(list[j], e, i, where);
+      mesh_.polygons.push_back(std::move(face));
       storeScalars(sinks, values, i);
     }
   }

@@ -256,7 +256,9 @@ void ManifoldSurfaceMesh::buildFromTwinSides(const std::vector<std::vector<size_
     }
   }
 
-  // Boundary loops, found by scanning halfedges in index order; they occupy the back of the face array.
+  // Boundary loops, found by scanning halfedges in index order. They occupy the back of the face
+  // array: the k-th loop found takes face slot nF + k, hence BoundaryLoop index nBL − 1 − k (as in
+  // the reference).
   std::vector<size_t> loopStart;
   std::vector<size_t> loopOf(nH, INVALID_IND);
   for (size_t h = 1; h < nH; h += 2) {
@@ -270,9 +272,9 @@ void ManifoldSurfaceMesh::buildFromTwinSides(const std::vector<std::vector<size_
   }
   const size_t nBL = loopStart.size();
   fHalfedgeArr.resize(nF + nBL);
-  for (size_t bl = 0; bl < nBL; bl++) fHalfedgeArr[nF + nBL - 1 - bl] = loopStart[bl];
+  for (size_t k = 0; k < nBL; k++) fHalfedgeArr[nF + k] = loopStart[k];
   for (size_t h = 1; h < nH; h += 2) {
-    if (loopOf[h] != INVALID_IND) heFaceArr[h] = nF + nBL - 1 - loopOf[h];
+    if (loopOf[h] != INVALID_IND) heFaceArr[h] = nF + loopOf[h];
   }
 
   // v.halfedge(): the outgoing halfedge at v's last corner; boundary vertices take the interior

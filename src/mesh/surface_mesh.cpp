@@ -125,9 +125,10 @@ SurfaceMesh::SurfaceMesh(const std::vector<std::vector<size_t>>& polygons) : use
   }
   auto tipOf = [&](size_t he) { return heVertexArr[heNextArr[he]]; };
 
-  // Edges: halfedges grouped by their lower endpoint, then by the higher one. Within a group the
-  // halfedges form the sibling cycle in index order; the first is the edge's halfedge, and edges
-  // are numbered in the order of their first halfedge.
+  // Edges: halfedges grouped by their lower endpoint, then by the higher one. The first halfedge
+  // h0 of a group is the edge's halfedge, and edges are numbered in the order of their first
+  // halfedge. The sibling cycle is h0 -> hn -> ... -> h1 -> h0 (each later halfedge is inserted
+  // right after h0, as in the reference).
   heEdgeArr.resize(nH);
   heSiblingArr.resize(nH);
   {
@@ -145,7 +146,7 @@ SurfaceMesh::SurfaceMesh(const std::vector<std::vector<size_t>>& polygons) : use
         while (groupEnd != last && highOf(*groupEnd) == highOf(*groupStart)) ++groupEnd;
         for (auto it = groupStart; it != groupEnd; ++it) {
           heEdgeArr[*it] = *groupStart; // the group's first halfedge, for now
-          heSiblingArr[*it] = (it + 1 == groupEnd) ? *groupStart : *(it + 1);
+          heSiblingArr[*it] = (it == groupStart) ? *(groupEnd - 1) : *(it - 1);
         }
         groupStart = groupEnd;
       }
