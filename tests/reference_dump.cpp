@@ -15,6 +15,7 @@ double parseNumber(const std::string& token) {
   if (token == "nan" || token == "-nan") return std::numeric_limits<double>::quiet_NaN();
   if (token == "inf") return std::numeric_limits<double>::infinity();
   if (token == "-inf") return -std::numeric_limits<double>::infinity();
+  if (token == "throws") return std::numeric_limits<double>::quiet_NaN(); // an immediate that threw here
   return std::stod(token);
 }
 std::vector<double> parseRow(std::istringstream& in) {

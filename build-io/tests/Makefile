@@ -210,6 +210,30 @@ io_malformed_test.cpp.s:
 	cd /work/main/build-io && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/meshq_tests.dir/build.make tests/CMakeFiles/meshq_tests.dir/io_malformed_test.cpp.s
 .PHONY : io_malformed_test.cpp.s
 
+io_meshio_test.o: io_meshio_test.cpp.o
+.PHONY : io_meshio_test.o
+
+# target to build an object file
+io_meshio_test.cpp.o:
+	cd /work/main/build-io && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/meshq_tests.dir/build.make tests/CMakeFiles/meshq_tests.dir/io_meshio_test.cpp.o
+.PHONY : io_meshio_test.cpp.o
+
+io_meshio_test.i: io_meshio_test.cpp.i
+.PHONY : io_meshio_test.i
+
+# target to preprocess a source file
+io_meshio_test.cpp.i:
+	cd /work/main/build-io && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/meshq_tests.dir/build.make tests/CMakeFiles/meshq_tests.dir/io_meshio_test.cpp.i
+.PHONY : io_meshio_test.cpp.i
+
+io_meshio_test.s: io_meshio_test.cpp.s
+.PHONY : io_meshio_test.s
+
+# target to generate assembly for a file
+io_meshio_test.cpp.s:
+	cd /work/main/build-io && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/meshq_tests.dir/build.make tests/CMakeFiles/meshq_tests.dir/io_meshio_test.cpp.s
+.PHONY : io_meshio_test.cpp.s
+
 io_obj_test.o: io_obj_test.cpp.o
 .PHONY : io_obj_test.o
 
@@ -402,6 +426,30 @@ mesh_data_test.cpp.s:
 	cd /work/main/build-io && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/meshq_tests.dir/build.make tests/CMakeFiles/meshq_tests.dir/mesh_data_test.cpp.s
 .PHONY : mesh_data_test.cpp.s
 
+mesh_reference_test.o: mesh_reference_test.cpp.o
+.PHONY : mesh_reference_test.o
+
+# target to build an object file
+mesh_reference_test.cpp.o:
+	cd /work/main/build-io && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/meshq_tests.dir/build.make tests/CMakeFiles/meshq_tests.dir/mesh_reference_test.cpp.o
+.PHONY : mesh_reference_test.cpp.o
+
+mesh_reference_test.i: mesh_reference_test.cpp.i
+.PHONY : mesh_reference_test.i
+
+# target to preprocess a source file
+mesh_reference_test.cpp.i:
+	cd /work/main/build-io && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/meshq_tests.dir/build.make tests/CMakeFiles/meshq_tests.dir/mesh_reference_test.cpp.i
+.PHONY : mesh_reference_test.cpp.i
+
+mesh_reference_test.s: mesh_reference_test.cpp.s
+.PHONY : mesh_reference_test.s
+
+# target to generate assembly for a file
+mesh_reference_test.cpp.s:
+	cd /work/main/build-io && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/meshq_tests.dir/build.make tests/CMakeFiles/meshq_tests.dir/mesh_reference_test.cpp.s
+.PHONY : mesh_reference_test.cpp.s
+
 mesh_topology_test.o: mesh_topology_test.cpp.o
 .PHONY : mesh_topology_test.o
 
@@ -515,6 +563,9 @@ help:
 	@echo "... io_malformed_test.o"
 	@echo "... io_malformed_test.i"
 	@echo "... io_malformed_test.s"
+	@echo "... io_meshio_test.o"
+	@echo "... io_meshio_test.i"
+	@echo "... io_meshio_test.s"
 	@echo "... io_obj_test.o"
 	@echo "... io_obj_test.i"
 	@echo "... io_obj_test.s"
@@ -539,6 +590,9 @@ help:
 	@echo "... mesh_data_test.o"
 	@echo "... mesh_data_test.i"
 	@echo "... mesh_data_test.s"
+	@echo "... mesh_reference_test.o"
+	@echo "... mesh_reference_test.i"
+	@echo "... mesh_reference_test.s"
 	@echo "... mesh_topology_test.o"
 	@echo "... mesh_topology_test.i"
 	@echo "... mesh_topology_test.s"
