@@ -1,5 +1,0 @@
-if(EXISTS "/work/main/build-intrinsic/tests/meshq_tests[1]_tests.cmake")
-  include("/work/main/build-intrinsic/tests/meshq_tests[1]_tests.cmake")
-else()
-  add_test(meshq_tests_NOT_BUILT meshq_tests_NOT_BUILT)
-endif()
