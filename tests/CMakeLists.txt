@@ -12,3 +12,13 @@ target_compile_definitions(meshq_tests PRIVATE
   MESHQ_SHARED_MESH_DIR="${PROJECT_SOURCE_DIR}/../shared/meshes"
   MESHQ_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(meshq_tests DISCOVERY_TIMEOUT 60)
+
+# The installed package works for a separate CMake project (find_package(meshq) + meshq::meshq).
+add_test(NAME PackageConsumer.SeedExampleBuildsAgainstInstalledPackage
+  COMMAND ${CMAKE_COMMAND}
+    -DMESHQ_BINARY_DIR=${PROJECT_BINARY_DIR}
+    -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/package_consumer
+    -DSEED_EXAMPLE_SOURCE=${PROJECT_SOURCE_DIR}/examples/seed_example.cpp
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package_consumer_work
+    -DSHARED_MESH_DIR=${PROJECT_SOURCE_DIR}/../shared/meshes
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/package_consumer/run_consumer_test.cmake)

@@ -230,3 +230,19 @@ TEST(IoMalformed, WritersRejectInvalidMeshes) {
   EXPECT_THROW(bad.writeMesh(dir.file("a.xyz")), std::runtime_error);
   EXPECT_THROW(bad.writeMesh(dir.file("no/such/dir/a.obj")), std::runtime_error);
 }
+
+// The fuzzers' seed inputs are valid files of their format (so fuzzing starts from real structure).
+TEST(IoMalformed, FuzzSeedsAreValid) {
+  const std::filesystem::path corpus = std::filesystem::path(MESHQ_TEST_DATA_DIR) / ".." / ".." / "fuzz" / "corpus";
+  if (!std::filesystem::is_directory(corpus)) GTEST_SKIP() << "skipped: fuzz/corpus not found";
+  size_t seen = 0;
+  for (const char* type : {"obj", "ply", "off", "stl"}) {
+    for (const auto& entry : std::filesystem::directory_iterator(corpus / type)) {
+      SCOPED_TRACE(entry.path().string());
+      SimplePolygonMesh m(entry.path().string(), type);
+      EXPECT_GT(m.nFaces(), 0u);
+      seen++;
+    }
+  }
+  EXPECT_GE(seen, 8u);
+}

@@ -1,25 +1,116 @@
-// EmbeddedGeometryInterface: quantities from positions (overrides, normals, tangent bases, mean-curvature normals).
+// EmbeddedGeometryInterface: quantities from positions — the overrides of lengths, areas, angles,
+// cotan weights and dihedral angles, then normals, tangent bases and mean-curvature normals. Each
+// compute function gathers its inputs and calls a kernel (src/geometry/kernels/) that states the
+// formula.
 
 #include "geometrycentral/surface/embedded_geometry_interface.h"
 
-#include <stdexcept>
+#include "geometry/kernels/dihedral_angles.h"
+#include "geometry/kernels/embedded_cotan_weights.h"
+#include "geometry/kernels/embedded_lengths_areas_angles.h"
+#include "geometry/kernels/mean_curvature_normals.h"
+#include "geometry/kernels/normals.h"
+#include "geometry/kernels/tangent_bases.h"
+#include "geometry/quantity_checks.h"
 
 namespace geometrycentral {
 namespace surface {
 
 EmbeddedGeometryInterface::EmbeddedGeometryInterface(SurfaceMesh& mesh_) : ExtrinsicGeometryInterface(mesh_) {}
 
-void EmbeddedGeometryInterface::computeEdgeLengths() { throw std::logic_error("computeEdgeLengths: not implemented yet"); }
-void EmbeddedGeometryInterface::computeEdgeDihedralAngles() { throw std::logic_error("computeEdgeDihedralAngles: not implemented yet"); }
-void EmbeddedGeometryInterface::computeFaceAreas() { throw std::logic_error("computeFaceAreas: not implemented yet"); }
-void EmbeddedGeometryInterface::computeCornerAngles() { throw std::logic_error("computeCornerAngles: not implemented yet"); }
-void EmbeddedGeometryInterface::computeHalfedgeCotanWeights() { throw std::logic_error("computeHalfedgeCotanWeights: not implemented yet"); }
-void EmbeddedGeometryInterface::computeEdgeCotanWeights() { throw std::logic_error("computeEdgeCotanWeights: not implemented yet"); }
-void EmbeddedGeometryInterface::computeFaceNormals() { throw std::logic_error("computeFaceNormals: not implemented yet"); }
-void EmbeddedGeometryInterface::computeVertexNormals() { throw std::logic_error("computeVertexNormals: not implemented yet"); }
-void EmbeddedGeometryInterface::computeFaceTangentBasis() { throw std::logic_error("computeFaceTangentBasis: not implemented yet"); }
-void EmbeddedGeometryInterface::computeVertexTangentBasis() { throw std::logic_error("computeVertexTangentBasis: not implemented yet"); }
-void EmbeddedGeometryInterface::computeVertexDualMeanCurvatureNormals() { throw std::logic_error("computeVertexDualMeanCurvatureNormals: not implemented yet"); }
+// ---- Overrides computed from positions.
+
+void EmbeddedGeometryInterface::computeEdgeLengths() {
+  vertexPositionsQ.ensureHave();
+  edgeLengths = EdgeData<double>(mesh);
+  edgeLengthsFromPositions(MeshView(mesh), vertexPositions.raw().data(), edgeLengths.raw().data());
+}
+
+void EmbeddedGeometryInterface::computeEdgeDihedralAngles() {
+  vertexPositionsQ.ensureHave();
+  faceNormalsQ.ensureHave();
+  edgeDihedralAngles = EdgeData<double>(mesh);
+  dihedralAnglesFromFaceNormals(MeshView(mesh), vertexPositions.raw().data(), faceNormals.raw().data(),
+                                edgeDihedralAngles.raw().data());
+}
+
+void EmbeddedGeometryInterface::computeFaceAreas() {
+  vertexPositionsQ.ensureHave();
+  faceAreas = FaceData<double>(mesh);
+  faceAreasFromPositions(MeshView(mesh), vertexPositions.raw().data(), faceAreas.raw().data());
+}
+
+void EmbeddedGeometryInterface::computeCornerAngles() {
+  vertexPositionsQ.ensureHave();
+  cornerAngles = CornerData<double>(mesh);
+  cornerAnglesFromPositions(MeshView(mesh), vertexPositions.raw().data(), cornerAngles.raw().data());
+}
+
+void EmbeddedGeometryInterface::computeHalfedgeCotanWeights() {
+  MeshView view(mesh);
+  requireTriangular(view, "halfedgeCotanWeights");
+  vertexPositionsQ.ensureHave();
+  halfedgeCotanWeights = HalfedgeData<double>(mesh);
+  halfedgeCotanWeightsFromPositions(view, vertexPositions.raw().data(), halfedgeCotanWeights.raw().data());
+}
+
+void EmbeddedGeometryInterface::computeEdgeCotanWeights() {
+  MeshView view(mesh);
+  requireTriangular(view, "edgeCotanWeights");
+  vertexPositionsQ.ensureHave();
+  edgeCotanWeights = EdgeData<double>(mesh);
+  edgeCotanWeightsFromPositions(view, vertexPositions.raw().data(), edgeCotanWeights.raw().data());
+}
+
+// ---- Normals, tangent bases, mean-curvature normals.
+
+void EmbeddedGeometryInterface::computeFaceNormals() {
+  vertexPositionsQ.ensureHave();
+  faceNormals = FaceData<Vector3>(mesh);
+  faceNormalsFromPositions(MeshView(mesh), vertexPositions.raw().data(), faceNormals.raw().data());
+}
+
+void EmbeddedGeometryInterface::computeVertexNormals() {
+  faceNormalsQ.ensureHave();
+  cornerAnglesQ.ensureHave();
+  vertexNormals = VertexData<Vector3>(mesh);
+  MeshView view(mesh);
+  vertexNormalsFromFaceNormals(view, OutgoingHalfedges(view), faceNormals.raw().data(), cornerAngles.raw().data(),
+                               vertexNormals.raw().data());
+}
+
+// The face frame of halfedgeVectorsInFace (x-axis along f.halfedge()) on every mesh. The reference
+// uses arbitrary frames on general meshes and throws on polygons; see docs/CONVENTIONS.md.
+void EmbeddedGeometryInterface::computeFaceTangentBasis() {
+  vertexPositionsQ.ensureHave();
+  faceNormalsQ.ensureHave();
+  faceTangentBasis = FaceData<TangentBasis>(mesh);
+  faceTangentBasesFromPositions(MeshView(mesh), vertexPositions.raw().data(), faceNormals.raw().data(),
+                                faceTangentBasis.raw().data());
+}
+
+// The vertex frame of halfedgeVectorsInVertex on every mesh (on a general mesh, NaN where that
+// frame is undefined). The reference uses arbitrary frames on general meshes.
+void EmbeddedGeometryInterface::computeVertexTangentBasis() {
+  vertexPositionsQ.ensureHave();
+  vertexNormalsQ.ensureHave();
+  halfedgeVectorsInVertexQ.ensureHave();
+  vertexTangentBasis = VertexData<TangentBasis>(mesh);
+  MeshView view(mesh);
+  vertexTangentBasesFromVertexVectors(view, OutgoingHalfedges(view), vertexPositions.raw().data(),
+                                      vertexNormals.raw().data(), halfedgeVectorsInVertex.raw().data(),
+                                      vertexTangentBasis.raw().data());
+}
+
+void EmbeddedGeometryInterface::computeVertexDualMeanCurvatureNormals() {
+  MeshView view(mesh);
+  requireTriangular(view, "vertexDualMeanCurvatureNormals");
+  edgeCotanWeightsQ.ensureHave();
+  vertexPositionsQ.ensureHave();
+  vertexDualMeanCurvatureNormals = VertexData<Vector3>(mesh);
+  meanCurvatureNormalsFromCotanWeights(view, IncidentEdges(view), vertexPositions.raw().data(),
+                                       edgeCotanWeights.raw().data(), vertexDualMeanCurvatureNormals.raw().data());
+}
 
 } // namespace surface
 } // namespace geometrycentral

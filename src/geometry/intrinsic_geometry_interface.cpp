@@ -1,8 +1,18 @@
-// IntrinsicGeometryInterface: lengths, areas, angles, cotan weights, angle-defect curvature.
+// IntrinsicGeometryInterface: lengths, areas, angles, cotan weights, length scales and
+// angle-defect curvature. Each compute function ensures its inputs, allocates its output and
+// runs a kernel from geometry/kernels/ (the formulas and conventions are stated there).
 
 #include "geometrycentral/surface/intrinsic_geometry_interface.h"
 
-#include <stdexcept>
+#include "geometry/kernels/angle_defect_curvatures.h"
+#include "geometry/kernels/intrinsic_lengths_areas_angles.h"
+#include "geometry/kernels/vertex_angle_area_sums.h"
+#include "geometry/kernels/vertex_boundary_flags.h"
+#include "geometry/mesh_view.h"
+#include "geometry/quantity_checks.h"
+
+#include <cmath>
+#include <numeric>
 
 namespace geometrycentral {
 namespace surface {
@@ -12,17 +22,91 @@ IntrinsicGeometryInterface::IntrinsicGeometryInterface(SurfaceMesh& mesh_) : Bas
   meshLengthScale = -1.;
 }
 
-void IntrinsicGeometryInterface::computeFaceAreas() { throw std::logic_error("computeFaceAreas: not implemented yet"); }
-void IntrinsicGeometryInterface::computeVertexDualAreas() { throw std::logic_error("computeVertexDualAreas: not implemented yet"); }
-void IntrinsicGeometryInterface::computeCornerAngles() { throw std::logic_error("computeCornerAngles: not implemented yet"); }
-void IntrinsicGeometryInterface::computeVertexAngleSums() { throw std::logic_error("computeVertexAngleSums: not implemented yet"); }
-void IntrinsicGeometryInterface::computeCornerScaledAngles() { throw std::logic_error("computeCornerScaledAngles: not implemented yet"); }
-void IntrinsicGeometryInterface::computeHalfedgeCotanWeights() { throw std::logic_error("computeHalfedgeCotanWeights: not implemented yet"); }
-void IntrinsicGeometryInterface::computeEdgeCotanWeights() { throw std::logic_error("computeEdgeCotanWeights: not implemented yet"); }
-void IntrinsicGeometryInterface::computeShapeLengthScale() { throw std::logic_error("computeShapeLengthScale: not implemented yet"); }
-void IntrinsicGeometryInterface::computeMeshLengthScale() { throw std::logic_error("computeMeshLengthScale: not implemented yet"); }
-void IntrinsicGeometryInterface::computeVertexGaussianCurvatures() { throw std::logic_error("computeVertexGaussianCurvatures: not implemented yet"); }
-void IntrinsicGeometryInterface::computeFaceGaussianCurvatures() { throw std::logic_error("computeFaceGaussianCurvatures: not implemented yet"); }
+void IntrinsicGeometryInterface::computeFaceAreas() {
+  edgeLengthsQ.ensureHave();
+  MeshView view(mesh);
+  requireTriangular(view, "faceAreas");
+  faceAreas = FaceData<double>(mesh);
+  faceAreasFromLengths(view, edgeLengths.raw().data(), faceAreas.raw().data());
+}
+
+void IntrinsicGeometryInterface::computeVertexDualAreas() {
+  faceAreasQ.ensureHave();
+  vertexDualAreas = VertexData<double>(mesh);
+  vertexDualAreasFromFaceAreas(MeshView(mesh), faceAreas.raw().data(), vertexDualAreas.raw().data());
+}
+
+void IntrinsicGeometryInterface::computeCornerAngles() {
+  edgeLengthsQ.ensureHave();
+  MeshView view(mesh);
+  requireTriangular(view, "cornerAngles");
+  cornerAngles = CornerData<double>(mesh);
+  cornerAnglesFromLengths(view, edgeLengths.raw().data(), cornerAngles.raw().data());
+}
+
+void IntrinsicGeometryInterface::computeVertexAngleSums() {
+  cornerAnglesQ.ensureHave();
+  vertexAngleSums = VertexData<double>(mesh);
+  vertexAngleSumsFromCornerAngles(MeshView(mesh), cornerAngles.raw().data(), vertexAngleSums.raw().data());
+}
+
+void IntrinsicGeometryInterface::computeCornerScaledAngles() {
+  cornerAnglesQ.ensureHave();
+  vertexAngleSumsQ.ensureHave();
+  MeshView view(mesh);
+  cornerScaledAngles = CornerData<double>(mesh);
+  cornerScaledAnglesFromAngleSums(view, cornerAngles.raw().data(), vertexAngleSums.raw().data(),
+                     vertexBoundaryFlags(view).data(), cornerScaledAngles.raw().data());
+}
+
+void IntrinsicGeometryInterface::computeHalfedgeCotanWeights() {
+  edgeLengthsQ.ensureHave();
+  faceAreasQ.ensureHave();
+  MeshView view(mesh);
+  requireTriangular(view, "halfedgeCotanWeights");
+  halfedgeCotanWeights = HalfedgeData<double>(mesh);
+  halfedgeCotanWeightsFromLengths(view, edgeLengths.raw().data(), faceAreas.raw().data(),
+                                  halfedgeCotanWeights.raw().data());
+}
+
+void IntrinsicGeometryInterface::computeEdgeCotanWeights() {
+  edgeLengthsQ.ensureHave();
+  faceAreasQ.ensureHave();
+  MeshView view(mesh);
+  requireTriangular(view, "edgeCotanWeights");
+  edgeCotanWeights = EdgeData<double>(mesh);
+  edgeCotanWeightsFromLengths(view, edgeLengths.raw().data(), faceAreas.raw().data(), edgeCotanWeights.raw().data());
+}
+
+// √(Σ A_f), summed in face order.
+void IntrinsicGeometryInterface::computeShapeLengthScale() {
+  faceAreasQ.ensureHave();
+  const double* area = faceAreas.raw().data();
+  shapeLengthScale = std::sqrt(std::accumulate(area, area + mesh.nFaces(), 0.));
+}
+
+// Σ ℓ_e / E, summed in edge order (NaN on a mesh without edges).
+void IntrinsicGeometryInterface::computeMeshLengthScale() {
+  edgeLengthsQ.ensureHave();
+  const double* length = edgeLengths.raw().data();
+  meshLengthScale = std::accumulate(length, length + mesh.nEdges(), 0.) / mesh.nEdges();
+}
+
+void IntrinsicGeometryInterface::computeVertexGaussianCurvatures() {
+  vertexAngleSumsQ.ensureHave();
+  MeshView view(mesh);
+  vertexGaussianCurvatures = VertexData<double>(mesh);
+  vertexAngleDefects(view, vertexAngleSums.raw().data(), vertexBoundaryFlags(view).data(),
+                           vertexGaussianCurvatures.raw().data());
+}
+
+void IntrinsicGeometryInterface::computeFaceGaussianCurvatures() {
+  cornerScaledAnglesQ.ensureHave();
+  MeshView view(mesh);
+  requireTriangular(view, "faceGaussianCurvatures");
+  faceGaussianCurvatures = FaceData<double>(mesh);
+  faceAngleDefects(view, cornerScaledAngles.raw().data(), faceGaussianCurvatures.raw().data());
+}
 
 } // namespace surface
 } // namespace geometrycentral

@@ -9,16 +9,20 @@
 namespace geometrycentral {
 namespace surface {
 
-// Throws std::runtime_error("<quantity>: faces must be triangular (face f has degree d)").
+// Throws std::runtime_error("<quantity>: faces must be triangular (face f has degree d)") if face
+// f is not a triangle.
+inline void requireTriangularFace(const MeshView& m, size_t f, const char* quantity) {
+  size_t h = m.fHalfedge[f];
+  if (m.heNext[m.heNext[m.heNext[h]]] == h) return;
+  size_t degree = 1;
+  for (size_t g = m.heNext[h]; g != h; g = m.heNext[g]) degree++;
+  throw std::runtime_error(std::string(quantity) + ": faces must be triangular (face " + std::to_string(f) +
+                           " has degree " + std::to_string(degree) + ")");
+}
+
+// The same for every face; the message names the first non-triangular one.
 inline void requireTriangular(const MeshView& m, const char* quantity) {
-  for (size_t f = 0; f < m.nFaces; f++) {
-    size_t h = m.fHalfedge[f];
-    if (m.heNext[m.heNext[m.heNext[h]]] == h) continue;
-    size_t degree = 1;
-    for (size_t g = m.heNext[h]; g != h; g = m.heNext[g]) degree++;
-    throw std::runtime_error(std::string(quantity) + ": faces must be triangular (face " + std::to_string(f) +
-                             " has degree " + std::to_string(degree) + ")");
-  }
+  for (size_t f = 0; f < m.nFaces; f++) requireTriangularFace(m, f, quantity);
 }
 
 // Throws unless the mesh is a ManifoldSurfaceMesh (for quantities defined only there).

@@ -154,20 +154,10 @@ public:
     skipBlanks();
     return finiteDouble(what);
   }
-  // The next token (crossing newlines), which must be a finite number.
-  double tokenDouble(const char* what) {
-    skipWhitespace();
-    return finiteDouble(what);
-  }
-  // The next token on this line / crossing newlines, which must be an integer of type Int.
+  // The next token on this line, which must be an integer of type Int.
   template <typename Int>
   Int lineInteger(const char* what) {
     skipBlanks();
-    return integer<Int>(what);
-  }
-  template <typename Int>
-  Int tokenInteger(const char* what) {
-    skipWhitespace();
     return integer<Int>(what);
   }
 

@@ -1,22 +1,113 @@
 // Intrinsic sparse operators: cotan Laplacian, mass matrices, connection Laplacians, Crouzeix-Raviart, DEC.
+//
+// Bookkeeping only: each compute function checks its preconditions, ensures its dependencies
+// and calls a kernel from this directory. Rows and columns are the dense element indices, which
+// equal the raw indices because meshes are compressed, so the kernels index by raw index.
 
 #include "geometrycentral/surface/intrinsic_geometry_interface.h"
 
+#include "geometry/mesh_view.h"
+#include "geometry/quantity_checks.h"
+#include "operators/crouzeix_raviart_operators.h"
+#include "operators/dec_operators.h"
+#include "operators/diagonal_matrices.h"
+#include "operators/face_operators.h"
+#include "operators/vertex_operators.h"
+
 #include <stdexcept>
+#include <string>
 
 namespace geometrycentral {
 namespace surface {
 
-void IntrinsicGeometryInterface::computeCotanLaplacian() { throw std::logic_error("computeCotanLaplacian: not implemented yet"); }
-void IntrinsicGeometryInterface::computeVertexLumpedMassMatrix() { throw std::logic_error("computeVertexLumpedMassMatrix: not implemented yet"); }
-void IntrinsicGeometryInterface::computeVertexGalerkinMassMatrix() { throw std::logic_error("computeVertexGalerkinMassMatrix: not implemented yet"); }
-void IntrinsicGeometryInterface::computeVertexConnectionLaplacian() { throw std::logic_error("computeVertexConnectionLaplacian: not implemented yet"); }
-void IntrinsicGeometryInterface::computeFaceGalerkinMassMatrix() { throw std::logic_error("computeFaceGalerkinMassMatrix: not implemented yet"); }
-void IntrinsicGeometryInterface::computeFaceConnectionLaplacian() { throw std::logic_error("computeFaceConnectionLaplacian: not implemented yet"); }
-void IntrinsicGeometryInterface::computeCrouzeixRaviartLaplacian() { throw std::logic_error("computeCrouzeixRaviartLaplacian: not implemented yet"); }
-void IntrinsicGeometryInterface::computeCrouzeixRaviartMassMatrix() { throw std::logic_error("computeCrouzeixRaviartMassMatrix: not implemented yet"); }
-void IntrinsicGeometryInterface::computeCrouzeixRaviartConnectionLaplacian() { throw std::logic_error("computeCrouzeixRaviartConnectionLaplacian: not implemented yet"); }
-void IntrinsicGeometryInterface::computeDECOperators() { throw std::logic_error("computeDECOperators: not implemented yet"); }
+namespace {
+// A view of the mesh for an operator; dense = raw indices needs a compressed mesh.
+MeshView operatorView(const SurfaceMesh& mesh, const char* quantity) {
+  if (!mesh.isCompressed()) throw std::runtime_error(std::string(quantity) + ": the mesh must be compressed");
+  return MeshView(mesh);
+}
+MeshView triangleOperatorView(const SurfaceMesh& mesh, const char* quantity) {
+  MeshView view = operatorView(mesh, quantity);
+  requireTriangular(view, quantity);
+  return view;
+}
+} // namespace
+
+void IntrinsicGeometryInterface::computeCotanLaplacian() {
+  MeshView view = triangleOperatorView(mesh, "cotanLaplacian");
+  edgeCotanWeightsQ.ensureHave();
+  cotanLaplacian = assembleCotanLaplacian(view, edgeCotanWeights.raw().data());
+}
+
+void IntrinsicGeometryInterface::computeVertexLumpedMassMatrix() {
+  MeshView view = operatorView(mesh, "vertexLumpedMassMatrix");
+  vertexDualAreasQ.ensureHave();
+  vertexLumpedMassMatrix = diagonalMatrix(vertexDualAreas.raw().data(), view.nVertices);
+}
+
+void IntrinsicGeometryInterface::computeVertexGalerkinMassMatrix() {
+  MeshView view = triangleOperatorView(mesh, "vertexGalerkinMassMatrix");
+  faceAreasQ.ensureHave();
+  vertexGalerkinMassMatrix = assembleVertexGalerkinMassMatrix(view, faceAreas.raw().data());
+}
+
+void IntrinsicGeometryInterface::computeVertexConnectionLaplacian() {
+  MeshView view = triangleOperatorView(mesh, "vertexConnectionLaplacian");
+  edgeCotanWeightsQ.ensureHave();
+  transportVectorsAlongHalfedgeQ.ensureHave();
+  vertexConnectionLaplacian = assembleVertexConnectionLaplacian(view, edgeCotanWeights.raw().data(),
+                                                              transportVectorsAlongHalfedge.raw().data());
+}
+
+void IntrinsicGeometryInterface::computeFaceGalerkinMassMatrix() {
+  MeshView view = operatorView(mesh, "faceGalerkinMassMatrix");
+  faceAreasQ.ensureHave();
+  faceGalerkinMassMatrix = diagonalMatrix(faceAreas.raw().data(), view.nFaces);
+}
+
+void IntrinsicGeometryInterface::computeFaceConnectionLaplacian() {
+  MeshView view = triangleOperatorView(mesh, "faceConnectionLaplacian");
+  transportVectorsAcrossHalfedgeQ.ensureHave();
+  faceConnectionLaplacian = assembleFaceConnectionLaplacian(view, transportVectorsAcrossHalfedge.raw().data());
+}
+
+void IntrinsicGeometryInterface::computeCrouzeixRaviartLaplacian() {
+  MeshView view = triangleOperatorView(mesh, "crouzeixRaviartLaplacian");
+  halfedgeCotanWeightsQ.ensureHave();
+  crouzeixRaviartLaplacian = assembleCrouzeixRaviartLaplacian(view, halfedgeCotanWeights.raw().data());
+}
+
+void IntrinsicGeometryInterface::computeCrouzeixRaviartMassMatrix() {
+  MeshView view = operatorView(mesh, "crouzeixRaviartMassMatrix");
+  faceAreasQ.ensureHave();
+  crouzeixRaviartMassMatrix = assembleCrouzeixRaviartMassMatrix(view, faceAreas.raw().data());
+}
+
+void IntrinsicGeometryInterface::computeCrouzeixRaviartConnectionLaplacian() {
+  MeshView view = triangleOperatorView(mesh, "crouzeixRaviartConnectionLaplacian");
+  halfedgeCotanWeightsQ.ensureHave();
+  edgeLengthsQ.ensureHave();
+  faceAreasQ.ensureHave();
+  crouzeixRaviartConnectionLaplacian = assembleCrouzeixRaviartConnectionLaplacian(
+      view, halfedgeCotanWeights.raw().data(), edgeLengths.raw().data(), faceAreas.raw().data());
+}
+
+// ⋆0 = diag(A*_v), ⋆1 = diag(w_e), ⋆2 = diag(1/A_f), each inverse the reciprocal diagonal
+// (inf where w_e = 0; ⋆2⁻¹ = 1/(1/A_f)); d0, d1 as in dec_operators.h.
+void IntrinsicGeometryInterface::computeDECOperators() {
+  MeshView view = triangleOperatorView(mesh, "DECOperators");
+  vertexDualAreasQ.ensureHave();
+  edgeCotanWeightsQ.ensureHave();
+  faceAreasQ.ensureHave();
+  hodge0 = diagonalMatrix(vertexDualAreas.raw().data(), view.nVertices);
+  hodge0Inverse = reciprocalDiagonalMatrix(vertexDualAreas.raw().data(), view.nVertices);
+  hodge1 = diagonalMatrix(edgeCotanWeights.raw().data(), view.nEdges);
+  hodge1Inverse = reciprocalDiagonalMatrix(edgeCotanWeights.raw().data(), view.nEdges);
+  hodge2 = reciprocalDiagonalMatrix(faceAreas.raw().data(), view.nFaces);
+  hodge2Inverse = reciprocalDiagonalMatrix(hodge2.valuePtr(), view.nFaces);
+  d0 = assembleD0(view);
+  d1 = assembleD1(view);
+}
 
 } // namespace surface
 } // namespace geometrycentral

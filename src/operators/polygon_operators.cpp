@@ -1,21 +1,117 @@
-// Polygon-mesh operators (Bunge et al. 2020; de Goes et al. 2020).
+// Polygon-mesh operators (Bunge et al. 2020; de Goes et al. 2020): the cache bookkeeping. The math is
+// in polygon_virtual_refinement, polygon_degoes and polygon_dec. Every operator is assembled face by
+// face, so it runs on any face degree and on non-manifold meshes; rows and columns are raw indices,
+// which equal the dense index quantities because meshes are compressed.
 
 #include "geometrycentral/surface/embedded_geometry_interface.h"
 
-#include <stdexcept>
+#include "geometry/mesh_view.h"
+#include "operators/polygon_assembly.h"
+#include "operators/polygon_dec.h"
+#include "operators/polygon_degoes.h"
+#include "operators/polygon_virtual_refinement.h"
 
 namespace geometrycentral {
 namespace surface {
 
-void EmbeddedGeometryInterface::computeSimplePolygonLaplacian() { throw std::logic_error("computeSimplePolygonLaplacian: not implemented yet"); }
-void EmbeddedGeometryInterface::computeSimplePolygonVertexGalerkinMassMatrix() { throw std::logic_error("computeSimplePolygonVertexGalerkinMassMatrix: not implemented yet"); }
-void EmbeddedGeometryInterface::computeSimplePolygonVertexLumpedMassMatrix() { throw std::logic_error("computeSimplePolygonVertexLumpedMassMatrix: not implemented yet"); }
-void EmbeddedGeometryInterface::computePolygonLaplacian() { throw std::logic_error("computePolygonLaplacian: not implemented yet"); }
-void EmbeddedGeometryInterface::computePolygonGradientMatrix() { throw std::logic_error("computePolygonGradientMatrix: not implemented yet"); }
-void EmbeddedGeometryInterface::computePolygonDivergenceMatrix() { throw std::logic_error("computePolygonDivergenceMatrix: not implemented yet"); }
-void EmbeddedGeometryInterface::computePolygonVertexLumpedMassMatrix() { throw std::logic_error("computePolygonVertexLumpedMassMatrix: not implemented yet"); }
-void EmbeddedGeometryInterface::computePolygonVertexConnectionLaplacian() { throw std::logic_error("computePolygonVertexConnectionLaplacian: not implemented yet"); }
-void EmbeddedGeometryInterface::computePolygonDECOperators() { throw std::logic_error("computePolygonDECOperators: not implemented yet"); }
+// ---- Bunge et al. (virtual refinement).
+
+void EmbeddedGeometryInterface::computeVirtualRefinementAreaWeights() {
+  vertexPositionsQ.ensureHave();
+  virtualRefinementAreaWeights = HalfedgeData<double>(mesh, 0.);
+  computeVirtualVertexWeights(MeshView(mesh), vertexPositions.raw().data(), virtualRefinementAreaWeights.raw().data());
+}
+
+void EmbeddedGeometryInterface::computeSimplePolygonLaplacian() {
+  virtualRefinementAreaWeightsQ.ensureHave();
+  simplePolygonLaplacian = assembleVirtualRefinementLaplacian(MeshView(mesh), vertexPositions.raw().data(),
+                                                              virtualRefinementAreaWeights.raw().data());
+}
+
+void EmbeddedGeometryInterface::computeSimplePolygonVertexGalerkinMassMatrix() {
+  virtualRefinementAreaWeightsQ.ensureHave();
+  simplePolygonVertexGalerkinMassMatrix = assembleVirtualRefinementGalerkinMass(
+      MeshView(mesh), vertexPositions.raw().data(), virtualRefinementAreaWeights.raw().data());
+}
+
+void EmbeddedGeometryInterface::computeSimplePolygonVertexLumpedMassMatrix() {
+  virtualRefinementAreaWeightsQ.ensureHave();
+  simplePolygonVertexLumpedMassMatrix = assembleVirtualRefinementLumpedMass(
+      MeshView(mesh), vertexPositions.raw().data(), virtualRefinementAreaWeights.raw().data());
+}
+
+// ---- de Goes et al.
+
+void EmbeddedGeometryInterface::computePolygonLaplacian() {
+  vertexPositionsQ.ensureHave();
+  faceNormalsQ.ensureHave();
+  faceAreasQ.ensureHave();
+  polygonLaplacian = assemblePolygonLaplacian(MeshView(mesh), vertexPositions.raw().data(), faceNormals.raw().data(),
+                                              faceAreas.raw().data(), polygonLambda);
+}
+
+void EmbeddedGeometryInterface::computePolygonGradientMatrix() {
+  vertexPositionsQ.ensureHave();
+  faceNormalsQ.ensureHave();
+  faceAreasQ.ensureHave();
+  polygonGradientMatrix = assemblePolygonGradient(MeshView(mesh), vertexPositions.raw().data(),
+                                                  faceNormals.raw().data(), faceAreas.raw().data());
+}
+
+void EmbeddedGeometryInterface::computePolygonDivergenceMatrix() {
+  vertexPositionsQ.ensureHave();
+  faceNormalsQ.ensureHave();
+  faceAreasQ.ensureHave();
+  polygonDivergenceMatrix = assemblePolygonDivergence(MeshView(mesh), vertexPositions.raw().data(),
+                                                      faceNormals.raw().data(), faceAreas.raw().data());
+}
+
+void EmbeddedGeometryInterface::computePolygonVertexLumpedMassMatrix() {
+  faceAreasQ.ensureHave();
+  polygonVertexLumpedMassMatrix = diagonalMatrix(polygonLumpedVertexAreas(MeshView(mesh), faceAreas.raw().data()));
+}
+
+void EmbeddedGeometryInterface::computePolygonVertexNormals() {
+  faceNormalsQ.ensureHave();
+  faceAreasQ.ensureHave();
+  polygonVertexNormals = VertexData<Vector3>(mesh);
+  computeAreaWeightedVertexNormals(MeshView(mesh), faceNormals.raw().data(), faceAreas.raw().data(),
+                                   polygonVertexNormals.raw().data());
+}
+
+// Works on every face degree and on general meshes (the reference throws on non-triangular
+// manifold meshes, for want of a polygon face frame, which the result does not depend on).
+void EmbeddedGeometryInterface::computePolygonVertexConnectionLaplacian() {
+  vertexPositionsQ.ensureHave();
+  faceNormalsQ.ensureHave();
+  faceAreasQ.ensureHave();
+  polygonVertexNormalsQ.ensureHave();
+  vertexTangentBasisQ.ensureHave();
+  polygonVertexConnectionLaplacian = assemblePolygonConnectionLaplacian(
+      MeshView(mesh), vertexPositions.raw().data(), faceNormals.raw().data(), faceAreas.raw().data(), polygonLambda,
+      polygonVertexNormals.raw().data(), vertexTangentBasis.raw().data());
+}
+
+void EmbeddedGeometryInterface::computePolygonDECOperators() {
+  vertexPositionsQ.ensureHave();
+  faceNormalsQ.ensureHave();
+  faceAreasQ.ensureHave();
+  const MeshView m(mesh);
+
+  polygonD0 = assemblePolygonD0(m);
+  polygonD1 = assemblePolygonD1(m);
+
+  const Eigen::VectorXd vertexAreas = polygonLumpedVertexAreas(m, faceAreas.raw().data());
+  polygonHodge0 = diagonalMatrix(vertexAreas);
+  polygonHodge0Inverse = diagonalMatrix(vertexAreas.cwiseInverse());
+
+  polygonHodge1 = assemblePolygonInnerProduct(m, vertexPositions.raw().data(), faceNormals.raw().data(),
+                                              faceAreas.raw().data(), polygonLambda);
+
+  const Eigen::VectorXd areas = faceAreas.raw().head(m.nFaces);
+  polygonHodge2 = diagonalMatrix(areas.cwiseInverse());
+  polygonHodge2Inverse = diagonalMatrix(areas);
+}
 
 } // namespace surface
 } // namespace geometrycentral

@@ -5,6 +5,7 @@
 // (these work on polygons where the intrinsic versions need triangles).
 
 #include "geometrycentral/surface/extrinsic_geometry_interface.h"
+#include "geometrycentral/surface/polygon_mesh_helpers.h"
 #include "geometrycentral/utilities/vector3.h"
 
 #include <array>
@@ -73,6 +74,20 @@ protected:
 
   // de Goes et al.'s stabilisation weight λ.
   const double polygonLambda = 1.0;
+
+  // ---- Helpers of the polygon operators, cached like quantities (purged when unrequired).
+  // Bunge et al.'s virtual vertex of each face as affine weights of its corners: the weight of
+  // h.vertex() in h.face() is stored at h (interior halfedges; see simplePolygonVirtualVertex).
+  HalfedgeData<double> virtualRefinementAreaWeights;
+  DependentQuantityD<HalfedgeData<double>> virtualRefinementAreaWeightsQ{
+      &virtualRefinementAreaWeights, [this]() { computeVirtualRefinementAreaWeights(); }, quantities, cacheMutex};
+  virtual void computeVirtualRefinementAreaWeights();
+  // unit(Σ_{f ∋ v} A_f n_f): area-weighted, unlike vertexNormals; the connection Laplacian rotates
+  // these onto each face normal.
+  VertexData<Vector3> polygonVertexNormals;
+  DependentQuantityD<VertexData<Vector3>> polygonVertexNormalsQ{
+      &polygonVertexNormals, [this]() { computePolygonVertexNormals(); }, quantities, cacheMutex};
+  virtual void computePolygonVertexNormals();
 };
 
 } // namespace surface

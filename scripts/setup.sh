@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# Installs meshq's build dependencies from Debian's packages (run as root or with sudo available).
+set -euo pipefail
+packages=(cmake g++ make libeigen3-dev libgtest-dev libbenchmark-dev libcli11-dev libpng-dev
+          nlohmann-json3-dev clang libclang-rt-14-dev python3)
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+if ! dpkg -s "${packages[@]}" >/dev/null 2>&1; then
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq "${packages[@]}"
+fi

@@ -1,0 +1,35 @@
+#pragma once
+// The one table of quantities the command-line tool knows: every member of SPEC §7 and §8 under
+// its geometry-central member name. `list`, `compute`, `render` and the surface report all go
+// through it; nothing else in src/cli names a geometry member.
+
+#include "quantity_types.h"
+
+#include "geometrycentral/surface/vertex_position_geometry.h"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace meshq {
+namespace cli {
+
+struct QuantityInfo {
+  std::string name;  // the member name, e.g. "vertexGaussianCurvatures"
+  std::string group; // section of the quantity reference, e.g. "Curvature"
+  ElementKind element;
+  ValueType valueType;
+  std::string definition; // one line
+  // Requires the quantity on the geometry, copies it out, and releases the requirement. Throws
+  // what the library throws (e.g. a triangle-only quantity on a polygon mesh).
+  std::function<QuantityValues(geometrycentral::surface::VertexPositionGeometry&)> evaluate;
+};
+
+// Every quantity, in the order of the quantity reference.
+const std::vector<QuantityInfo>& quantityRegistry();
+
+// The quantity called `name`; throws UsageError naming it (and the closest known name) if none is.
+const QuantityInfo& findQuantity(const std::string& name);
+
+} // namespace cli
+} // namespace meshq

@@ -1,0 +1,74 @@
+#include "step_timer.h"
+
+#include <condition_variable>
+#include <cstdio>
+#include <mutex>
+#include <thread>
+#include <unistd.h>
+
+namespace meshq {
+namespace cli {
+
+std::string formatDuration(double seconds) {
+  char text[32];
+  if (seconds < 1.) {
+    std::snprintf(text, sizeof text, "%.1f ms", seconds * 1e3);
+  } else {
+    std::snprintf(text, sizeof text, "%.2f s", seconds);
+  }
+  return text;
+}
+
+// A watcher thread: silent for the first second, then "meshq: <label> … 2.5 s" rewritten in place
+// four times a second; on completion the line is finished with the final time.
+class StepTimer::ProgressLine {
+public:
+  explicit ProgressLine(const std::string& label) : label(label), watcher([this]() { watch(); }) {}
+  ~ProgressLine() {
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      finished = true;
+    }
+    wake.notify_all();
+    watcher.join();
+  }
+
+private:
+  void watch() {
+    auto start = std::chrono::steady_clock::now();
+    std::unique_lock<std::mutex> lock(mutex);
+    if (wake.wait_for(lock, std::chrono::seconds(1), [this]() { return finished; })) return;
+    for (;;) {
+      double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      std::fprintf(stderr, "\rmeshq: %s … %.1f s", label.c_str(), elapsed);
+      std::fflush(stderr);
+      if (wake.wait_for(lock, std::chrono::milliseconds(250), [this]() { return finished; })) {
+        elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        std::fprintf(stderr, "\rmeshq: %s … done in %.1f s\n", label.c_str(), elapsed);
+        std::fflush(stderr);
+        return;
+      }
+    }
+  }
+
+  std::string label;
+  std::mutex mutex;
+  std::condition_variable wake;
+  bool finished = false;
+  std::thread watcher; // last: starts after the members it uses exist
+};
+
+StepTimer::StepTimer(bool showProgress) : progressEnabled(showProgress && isatty(STDERR_FILENO)) {}
+
+StepTimer::Scope::Scope(StepTimer& timer_, const std::string& label_)
+    : timer(timer_), label(label_), start(std::chrono::steady_clock::now()),
+      progress(timer_.progressEnabled ? std::make_unique<ProgressLine>(label_) : nullptr) {}
+
+StepTimer::Scope::~Scope() {
+  progress.reset(); // finishes the progress line first
+  double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  timer.recorded.emplace_back(label, seconds);
+}
+
+} // namespace cli
+} // namespace meshq

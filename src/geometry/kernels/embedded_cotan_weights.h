@@ -1,0 +1,45 @@
+#pragma once
+// Cotan weights from vertex positions (triangles only; callers check with requireTriangular).
+// Shared with VertexPositionGeometry's immediate methods.
+
+#include "geometry/mesh_view.h"
+#include "geometrycentral/utilities/vector3.h"
+
+namespace geometrycentral {
+namespace surface {
+
+// Interior halfedge h = (i -> j) of triangle (i, j, k): w_h = ½ cot θ_k with
+// cot θ_k = (p_i − p_k)·(p_j − p_k) / |(p_i − p_k) × (p_j − p_k)|. Zero area gives ±inf (NaN when
+// also degenerate in length), as the formula says.
+inline double halfedgeCotanWeightAt(const MeshView& m, const Vector3* p, size_t h) {
+  const Vector3 pk = p[m.tip(m.heNext[h])];
+  const Vector3 u = p[m.tail(h)] - pk, v = p[m.tip(h)] - pk;
+  return 0.5 * dot(u, v) / norm(cross(u, v));
+}
+
+// w_e = Σ w_h over the interior halfedges of e: two on an interior edge, one on a boundary edge,
+// every sibling on a non-manifold edge.
+inline double edgeCotanWeightAt(const MeshView& m, const Vector3* p, size_t e) {
+  if (m.implicitTwin) {
+    double w = 0.;
+    for (size_t h : {2 * e, 2 * e + 1}) {
+      if (m.isInterior(h)) w += halfedgeCotanWeightAt(m, p, h);
+    }
+    return w;
+  }
+  const size_t first = m.eHalfedge[e];
+  double w = 0.;
+  size_t h = first;
+  do {
+    w += halfedgeCotanWeightAt(m, p, h);
+    h = m.heSibling[h];
+  } while (h != first);
+  return w;
+}
+
+// Arrays indexed by raw halfedge / edge index; exterior halfedges get 0.
+void halfedgeCotanWeightsFromPositions(const MeshView& m, const Vector3* positions, double* halfedgeWeights);
+void edgeCotanWeightsFromPositions(const MeshView& m, const Vector3* positions, double* edgeWeights);
+
+} // namespace surface
+} // namespace geometrycentral

@@ -1,0 +1,48 @@
+#pragma once
+// Edge lengths, face areas and corner angles computed from vertex positions (the embedded
+// overrides of the intrinsic quantities; unlike those, areas and angles accept any polygon).
+// The single-element formulas are shared with VertexPositionGeometry's immediate methods.
+
+#include "geometry/mesh_view.h"
+#include "geometrycentral/utilities/vector3.h"
+
+#include <cmath>
+
+namespace geometrycentral {
+namespace surface {
+
+// ℓ_e = |p_tip − p_tail| of e.halfedge().
+inline double edgeLengthAt(const MeshView& m, const Vector3* p, size_t e) {
+  size_t h = m.edgeHalfedge(e);
+  return norm(p[m.tip(h)] - p[m.tail(h)]);
+}
+
+// A_f = ½|Σ_i p_i × p_{i+1}|, the norm of the vector area. It is evaluated as the fan
+// ½|Σ_{i=1}^{d−2} (p_i − p_0) × (p_{i+1} − p_0)|, which is the same vector for any polygon (planar
+// or not) but does not lose digits when the face lies far from the origin.
+inline double faceAreaAt(const MeshView& m, const Vector3* p, size_t f) {
+  const size_t h0 = m.fHalfedge[f];
+  const Vector3 p0 = p[m.tail(h0)];
+  Vector3 doubleVectorArea = Vector3::zero();
+  for (size_t h = m.heNext[h0]; m.heNext[h] != h0; h = m.heNext[h]) {
+    doubleVectorArea += cross(p[m.tail(h)] - p0, p[m.tip(h)] - p0);
+  }
+  return 0.5 * norm(doubleVectorArea);
+}
+
+// The interior angle θ ∈ [0, π] at pCorner between the sides towards pPrev and pNext, as
+// atan2(|u × v|, u · v): accurate for needle and nearly flat corners, where the acos of a
+// clamped dot product loses half the digits. A zero-length side gives 0.
+inline double cornerAngleBetween(const Vector3& pPrev, const Vector3& pCorner, const Vector3& pNext) {
+  Vector3 u = pNext - pCorner, v = pPrev - pCorner;
+  return std::atan2(norm(cross(u, v)), dot(u, v));
+}
+
+// Fills the arrays indexed by raw edge / face / corner (= halfedge) index.
+void edgeLengthsFromPositions(const MeshView& m, const Vector3* positions, double* edgeLengths);
+void faceAreasFromPositions(const MeshView& m, const Vector3* positions, double* faceAreas);
+// The corner of halfedge h sits at h's tail, between the previous and the next vertex of the face.
+void cornerAnglesFromPositions(const MeshView& m, const Vector3* positions, double* cornerAngles);
+
+} // namespace surface
+} // namespace geometrycentral

@@ -1,0 +1,67 @@
+#include "geometry/kernels/intrinsic_lengths_areas_angles.h"
+
+#include "geometry/kernels/triangle_from_lengths.h"
+
+namespace geometrycentral {
+namespace surface {
+
+namespace {
+
+// ½ cot of the angle opposite interior halfedge h = (i → j) in its triangle (i, j, k).
+inline double halfedgeCotan(const MeshView& m, const double* edgeLength, const double* faceArea, size_t h) {
+  size_t hjk = m.heNext[h];
+  size_t hki = m.heNext[hjk];
+  return halfCotanFromLengths(edgeLength[m.edge(h)], edgeLength[m.edge(hjk)], edgeLength[m.edge(hki)],
+                              faceArea[m.heFace[h]]);
+}
+
+} // namespace
+
+void faceAreasFromLengths(const MeshView& m, const double* edgeLength, double* faceArea) {
+#pragma omp parallel for schedule(static)
+  for (size_t f = 0; f < m.nFaces; f++) {
+    size_t h0 = m.fHalfedge[f];
+    size_t h1 = m.heNext[h0];
+    size_t h2 = m.heNext[h1];
+    faceArea[f] = triangleAreaFromLengths(edgeLength[m.edge(h0)], edgeLength[m.edge(h1)], edgeLength[m.edge(h2)]);
+  }
+}
+
+void cornerAnglesFromLengths(const MeshView& m, const double* edgeLength, double* cornerAngle) {
+  // The corner of halfedge h = (i → j) in triangle (i, j, k) is at i, between sides ij and ki,
+  // opposite jk.
+#pragma omp parallel for schedule(static)
+  for (size_t h = 0; h < m.nHalfedges; h++) {
+    if (!m.isInterior(h)) continue;
+    size_t hOpposite = m.heNext[h];
+    size_t hBefore = m.heNext[hOpposite];
+    cornerAngle[h] = triangleAngleFromLengths(edgeLength[m.edge(h)], edgeLength[m.edge(hBefore)],
+                                              edgeLength[m.edge(hOpposite)]);
+  }
+}
+
+void halfedgeCotanWeightsFromLengths(const MeshView& m, const double* edgeLength, const double* faceArea,
+                                     double* halfedgeCotan) {
+#pragma omp parallel for schedule(static)
+  for (size_t h = 0; h < m.nHalfedges; h++) {
+    halfedgeCotan[h] = m.isInterior(h) ? halfedgeCotan(m, edgeLength, faceArea, h) : 0.;
+  }
+}
+
+void edgeCotanWeightsFromLengths(const MeshView& m, const double* edgeLength, const double* faceArea,
+                                 double* edgeCotan) {
+#pragma omp parallel for schedule(static)
+  for (size_t e = 0; e < m.nEdges; e++) {
+    size_t first = m.edgeHalfedge(e);
+    double sum = 0.;
+    size_t h = first;
+    do {
+      if (m.isInterior(h)) sum += halfedgeCotan(m, edgeLength, faceArea, h);
+      h = m.twin(h);
+    } while (h != first);
+    edgeCotan[e] = sum;
+  }
+}
+
+} // namespace surface
+} // namespace geometrycentral

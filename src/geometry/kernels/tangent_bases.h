@@ -1,0 +1,32 @@
+#pragma once
+// World-space tangent bases (X, Y) of the intrinsic face and vertex frames: a tangent vector
+// (a, b) of the frame is a X + b Y in R³. Both are orthonormal with X × Y = the unit normal.
+
+#include "geometry/kernels/vertex_neighborhoods.h"
+#include "geometry/mesh_view.h"
+#include "geometrycentral/utilities/vector2.h"
+#include "geometrycentral/utilities/vector3.h"
+
+#include <array>
+
+namespace geometrycentral {
+namespace surface {
+
+using TangentBasis3 = std::array<Vector3, 2>;
+
+// Face frame (x-axis along f.halfedge(), the convention of halfedgeVectorsInFace): X = the unit
+// projection of f.halfedge()'s vector onto the face plane, Y = n × X. Any polygon.
+void faceTangentBasesFromPositions(const MeshView& m, const Vector3* positions, const Vector3* faceNormals,
+                             TangentBasis3* bases);
+
+// Vertex frame (polar angle φ_h = arg z_h of halfedgeVectorsInVertex, 0 along v.halfedge()):
+// each outgoing halfedge, projected onto the tangent plane of N_v and turned back by −φ_h about
+// N_v, estimates X; X is the unit average, Y = N × X. So X ≈ the projection of v.halfedge().
+// The turn uses cos φ = x/|z|, sin φ = y/|z| instead of trigonometric calls. Zero-length
+// halfedges add nothing; an undefined z_h (no tangent space at v) makes the basis undefined.
+void vertexTangentBasesFromVertexVectors(const MeshView& m, const OutgoingHalfedges& outgoing, const Vector3* positions,
+                               const Vector3* vertexNormals, const Vector2* halfedgeVectorsInVertex,
+                               TangentBasis3* bases);
+
+} // namespace surface
+} // namespace geometrycentral

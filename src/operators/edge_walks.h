@@ -1,0 +1,49 @@
+#pragma once
+// Walks around an edge shared by the operator kernels, on both mesh kinds (see mesh_view.h).
+
+#include "geometry/mesh_view.h"
+
+#include <cstddef>
+#include <vector>
+
+namespace geometrycentral {
+namespace surface {
+
+// Calls visit(h) for each interior halfedge of edge e: on a manifold mesh 2e and 2e+1 unless
+// exterior, on a general mesh the sibling cycle from e.halfedge().
+template <typename VisitF>
+void forEachInteriorHalfedgeOfEdge(const MeshView& m, size_t e, VisitF visit) {
+  size_t first = m.edgeHalfedge(e);
+  if (m.implicitTwin) {
+    if (m.isInterior(first)) visit(first);
+    if (m.isInterior(first ^ 1)) visit(first ^ 1);
+    return;
+  }
+  size_t h = first;
+  do {
+    visit(h);
+    h = m.heSibling[h];
+  } while (h != first);
+}
+
+// Halfedge::orientation(): whether h points the same way as its edge's halfedge().
+inline bool halfedgeOrientation(const MeshView& m, size_t h) {
+  if (m.implicitTwin) return (h & 1) == 0;
+  return m.heVertex[h] == m.heVertex[m.eHalfedge[m.heEdge[h]]];
+}
+
+// If edge e is shared by exactly two faces (two interior halfedges, whatever their directions),
+// sets a = e.halfedge() and b = its twin and returns true; false on boundary and non-manifold edges.
+inline bool twoSidedEdge(const MeshView& m, size_t e, size_t& a, size_t& b) {
+  a = m.edgeHalfedge(e);
+  b = m.twin(a);
+  if (m.implicitTwin) return m.isInterior(a) && m.isInterior(b);
+  return b != a && m.heSibling[b] == a;
+}
+
+// Σ of the areas of the faces around each edge (both faces of an interior edge, one of a
+// boundary edge, all of a non-manifold edge).
+std::vector<double> edgeFaceAreaSums(const MeshView& m, const double* faceAreas);
+
+} // namespace surface
+} // namespace geometrycentral

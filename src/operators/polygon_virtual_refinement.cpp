@@ -1,0 +1,163 @@
+// Bunge et al. 2020 virtual refinement: the virtual vertex, the per-face fan matrices and their assembly.
+
+#include "operators/polygon_virtual_refinement.h"
+
+#include "geometrycentral/surface/polygon_mesh_helpers.h"
+#include "operators/polygon_assembly.h"
+
+#include <Eigen/SVD>
+
+namespace geometrycentral {
+namespace surface {
+
+namespace {
+
+// Least-norm least-squares solution of M z = rhs; singular values below 1e-12 × the largest count
+// as zero (a polygon that is planar up to rounding is treated as exactly planar).
+Eigen::VectorXd leastNormSolution(const Eigen::MatrixXd& M, const Eigen::VectorXd& rhs) {
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(M, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  svd.setThreshold(1e-12);
+  return svd.solve(rhs);
+}
+
+// The virtual vertex of relative positions X: Σ w_i X.row(i).
+Eigen::RowVector3d virtualVertex(const Eigen::MatrixXd& X, const Eigen::VectorXd& w) { return w.transpose() * X; }
+
+// Calls triangle(i, j, pi, pj) for each fan triangle (p_i, p_{i+1}, x) with j = i+1 mod d; the
+// virtual vertex is local node d.
+template <typename TriangleFn>
+void forEachFanTriangle(const Eigen::MatrixXd& X, TriangleFn triangle) {
+  const Eigen::Index d = X.rows();
+  for (Eigen::Index i = 0; i < d; i++) {
+    Eigen::Index j = (i + 1) % d;
+    triangle(i, j, Eigen::Vector3d(X.row(i).transpose()), Eigen::Vector3d(X.row(j).transpose()));
+  }
+}
+
+// Pᵀ F P with P = [I_d; wᵀ]: F is (d+1)×(d+1) on the corners and the virtual vertex.
+Eigen::MatrixXd prolongate(const Eigen::MatrixXd& fan, const Eigen::VectorXd& w) {
+  const Eigen::Index d = w.size();
+  Eigen::MatrixXd P(d + 1, d);
+  P.topRows(d).setIdentity();
+  P.row(d) = w.transpose();
+  return P.transpose() * fan * P;
+}
+
+} // namespace
+
+// Writing q_i = p_i − c (c the corner average) and x = c + y, the fan's squared areas sum to
+// ¼ Σ_i |d_i × (y − q_i)|² with d_i = q_{i+1} − q_i, whose minimisers solve the 3×3 normal equations
+// Σ_i (|d_i|² I − d_i d_iᵀ)(y − q_i) = 0. Affine weights w = 1/d + z express x when Qᵀ z = y (Q has
+// rows q_i); the least-norm such z is orthogonal to 1 (so Σ w_i = 1) and gives the least-norm w.
+Eigen::VectorXd simplePolygonVirtualVertex(const Eigen::MatrixXd& poly) {
+  const Eigen::Index d = poly.rows();
+  const Eigen::RowVector3d centroid = poly.colwise().mean();
+  const Eigen::MatrixXd Q = poly.rowwise() - centroid;
+
+  Eigen::Matrix3d normalMatrix = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
+  for (Eigen::Index i = 0; i < d; i++) {
+    Eigen::Vector3d side = (Q.row((i + 1) % d) - Q.row(i)).transpose();
+    Eigen::Matrix3d C = side.squaredNorm() * Eigen::Matrix3d::Identity() - side * side.transpose();
+    normalMatrix += C;
+    rhs += C * Q.row(i).transpose();
+  }
+  Eigen::VectorXd y = leastNormSolution(normalMatrix, rhs);
+  Eigen::VectorXd z = leastNormSolution(Q.transpose(), y);
+  return Eigen::VectorXd::Constant(d, 1. / double(d)) + z;
+}
+
+Eigen::MatrixXd virtualRefinementStiffness(const Eigen::MatrixXd& X, const Eigen::VectorXd& w) {
+  const Eigen::Index d = X.rows();
+  const Eigen::Vector3d x = virtualVertex(X, w).transpose();
+  Eigen::MatrixXd fan = Eigen::MatrixXd::Zero(d + 1, d + 1);
+  forEachFanTriangle(X, [&](Eigen::Index i, Eigen::Index j, const Eigen::Vector3d& pi, const Eigen::Vector3d& pj) {
+    const double doubleArea = (pj - pi).cross(x - pi).norm();
+    if (doubleArea <= 1e-7) return;
+    // Edge (a, b) opposite corner o gets ½cot θ_o = (p_a − p_o)·(p_b − p_o) / (2 · doubleArea).
+    const Eigen::Index node[3] = {i, j, d};
+    const Eigen::Vector3d pos[3] = {pi, pj, x};
+    for (int o = 0; o < 3; o++) {
+      int a = (o + 1) % 3, b = (o + 2) % 3;
+      double weight = (pos[a] - pos[o]).dot(pos[b] - pos[o]) / (2. * doubleArea);
+      fan(node[a], node[a]) += weight;
+      fan(node[b], node[b]) += weight;
+      fan(node[a], node[b]) -= weight;
+      fan(node[b], node[a]) -= weight;
+    }
+  });
+  return prolongate(fan, w);
+}
+
+Eigen::MatrixXd virtualRefinementMass(const Eigen::MatrixXd& X, const Eigen::VectorXd& w) {
+  const Eigen::Index d = X.rows();
+  const Eigen::Vector3d x = virtualVertex(X, w).transpose();
+  Eigen::MatrixXd fan = Eigen::MatrixXd::Zero(d + 1, d + 1);
+  forEachFanTriangle(X, [&](Eigen::Index i, Eigen::Index j, const Eigen::Vector3d& pi, const Eigen::Vector3d& pj) {
+    const double area = 0.5 * (pj - pi).cross(x - pi).norm();
+    const Eigen::Index node[3] = {i, j, d};
+    for (int a = 0; a < 3; a++) {
+      for (int b = 0; b < 3; b++) fan(node[a], node[b]) += (a == b ? area / 6. : area / 12.);
+    }
+  });
+  return prolongate(fan, w);
+}
+
+namespace {
+
+Eigen::VectorXd faceWeights(const PolygonFace& face, const double* weights) {
+  Eigen::VectorXd w(face.degree());
+  for (size_t i = 0; i < face.degree(); i++) w[i] = weights[face.halfedges[i]];
+  return w;
+}
+
+size_t squareOfDegree(size_t degree) { return degree * degree; }
+size_t degreeItself(size_t degree) { return degree; }
+
+} // namespace
+
+void computeVirtualVertexWeights(const MeshView& m, const Vector3* positions, double* weights) {
+#pragma omp parallel
+  {
+    PolygonFace face;
+#pragma omp for schedule(static)
+    for (long long f = 0; f < static_cast<long long>(m.nFaces); f++) {
+      gatherPolygonFace(m, positions, f, face);
+      Eigen::VectorXd w = simplePolygonVirtualVertex(face.X);
+      for (size_t i = 0; i < face.degree(); i++) weights[face.halfedges[i]] = w[i];
+    }
+  }
+}
+
+Eigen::SparseMatrix<double> assembleVirtualRefinementLaplacian(const MeshView& m, const Vector3* positions,
+                                                               const double* weights) {
+  return assemblePerFace<double>(m, positions, m.nVertices, m.nVertices, squareOfDegree,
+                                 [&](size_t, const PolygonFace& face, Eigen::Triplet<double>* out) {
+                                   writeBlock(out, face.vertices, face.vertices,
+                                              virtualRefinementStiffness(face.X, faceWeights(face, weights)));
+                                 });
+}
+
+Eigen::SparseMatrix<double> assembleVirtualRefinementGalerkinMass(const MeshView& m, const Vector3* positions,
+                                                                  const double* weights) {
+  return assemblePerFace<double>(m, positions, m.nVertices, m.nVertices, squareOfDegree,
+                                 [&](size_t, const PolygonFace& face, Eigen::Triplet<double>* out) {
+                                   writeBlock(out, face.vertices, face.vertices,
+                                              virtualRefinementMass(face.X, faceWeights(face, weights)));
+                                 });
+}
+
+Eigen::SparseMatrix<double> assembleVirtualRefinementLumpedMass(const MeshView& m, const Vector3* positions,
+                                                                const double* weights) {
+  return assemblePerFace<double>(m, positions, m.nVertices, m.nVertices, degreeItself,
+                                 [&](size_t, const PolygonFace& face, Eigen::Triplet<double>* out) {
+                                   Eigen::VectorXd rowSums =
+                                       virtualRefinementMass(face.X, faceWeights(face, weights)).rowwise().sum();
+                                   for (size_t i = 0; i < face.degree(); i++) {
+                                     *out++ = Eigen::Triplet<double>(face.vertices[i], face.vertices[i], rowSums[i]);
+                                   }
+                                 });
+}
+
+} // namespace surface
+} // namespace geometrycentral
