@@ -38,9 +38,19 @@ set_target_properties(meshq PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # ---- Command-line tool and examples.
 file(GLOB MESHQ_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
 if(MESHQ_CLI_SOURCES)
+  # CLI11 parses the command line, libpng writes pictures, nlohmann-json writes .json summaries
+  # (Debian: libcli11-dev, libpng-dev, nlohmann-json3-dev); see docs/CLI.md.
+  find_package(CLI11 CONFIG REQUIRED)
+  find_package(PNG REQUIRED)
+  find_package(nlohmann_json 3 CONFIG REQUIRED)
+  find_package(Threads REQUIRED)
   add_executable(meshq_cli ${MESHQ_CLI_SOURCES})
   set_target_properties(meshq_cli PROPERTIES OUTPUT_NAME meshq)
-  target_link_libraries(meshq_cli PRIVATE meshq)
+  # src/ for the IO module's internal writers (io/mesh_formats.h, io/output_buffer.h).
+  target_include_directories(meshq_cli PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_compile_definitions(meshq_cli PRIVATE MESHQ_VERSION="${PROJECT_VERSION}")
+  target_compile_options(meshq_cli PRIVATE -Wall -Wextra)
+  target_link_libraries(meshq_cli PRIVATE meshq CLI11::CLI11 PNG::PNG nlohmann_json::nlohmann_json Threads::Threads)
   install(TARGETS meshq_cli RUNTIME DESTINATION bin)
 endif()
 add_subdirectory(examples)

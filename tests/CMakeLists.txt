@@ -11,6 +11,14 @@ target_include_directories(meshq_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(meshq_tests PRIVATE
   MESHQ_SHARED_MESH_DIR="${PROJECT_SOURCE_DIR}/../shared/meshes"
   MESHQ_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+# The command-line tool's tests (cli_*_test.cpp) run the built binary and decode its PNG output.
+if(TARGET meshq_cli)
+  find_package(PNG REQUIRED)
+  find_package(nlohmann_json 3 CONFIG REQUIRED)
+  add_dependencies(meshq_tests meshq_cli)
+  target_compile_definitions(meshq_tests PRIVATE MESHQ_CLI_PATH="$<TARGET_FILE:meshq_cli>")
+  target_link_libraries(meshq_tests PRIVATE PNG::PNG nlohmann_json::nlohmann_json)
+endif()
 gtest_discover_tests(meshq_tests DISCOVERY_TIMEOUT 60)
 
 # The installed package works for a separate CMake project (find_package(meshq) + meshq::meshq).

@@ -20,9 +20,17 @@ std::runtime_error cannotWrite(const std::string& path, const std::string& reaso
 
 } // namespace
 
-AtomicOutputFile::AtomicOutputFile(const std::string& path) : targetPath(path) {
+void AtomicOutputFile::checkTarget(const std::string& path) {
   std::error_code ec;
   if (fs::is_directory(path, ec)) throw cannotWrite(path, "it is a directory");
+  fs::path directory = fs::path(path).parent_path();
+  if (directory.empty()) directory = ".";
+  if (!fs::is_directory(directory, ec)) throw cannotWrite(path, "no directory " + directory.string());
+  if (access(directory.c_str(), W_OK) != 0) throw cannotWrite(path, std::strerror(errno));
+}
+
+AtomicOutputFile::AtomicOutputFile(const std::string& path) : targetPath(path) {
+  checkTarget(path);
   fs::path target(path);
   // A hidden name beside the target, unique per process, so the final rename stays within one
   // file system and is atomic.

@@ -12,6 +12,10 @@ namespace cli {
 
 class AtomicOutputFile {
 public:
+  // Throws "<path>: cannot write (<reason>)" if `path` is a directory or its directory does not
+  // exist or is not writable: checked before any work, so a long computation is not wasted.
+  static void checkTarget(const std::string& path);
+
   // Opens the temporary file; throws "<path>: cannot write (<reason>)".
   explicit AtomicOutputFile(const std::string& path);
   ~AtomicOutputFile();

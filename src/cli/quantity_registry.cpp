@@ -271,5 +271,12 @@ const QuantityInfo& findQuantity(const std::string& name) {
   throw UsageError(message + "; `meshq list` shows every quantity");
 }
 
+std::string describeQuantityKind(const QuantityInfo& quantity) {
+  if (quantity.element == ElementKind::Matrix) return std::string("a ") + valueTypeName(quantity.valueType) + " matrix";
+  if (quantity.element == ElementKind::Scalar) return "a single number";
+  std::string type = quantity.valueType == ValueType::Real ? "" : std::string(" ") + valueTypeName(quantity.valueType);
+  return std::string("a per-") + elementName(quantity.element) + type + " quantity";
+}
+
 } // namespace cli
 } // namespace meshq

@@ -31,5 +31,9 @@ const std::vector<QuantityInfo>& quantityRegistry();
 // The quantity called `name`; throws UsageError naming it (and the closest known name) if none is.
 const QuantityInfo& findQuantity(const std::string& name);
 
+// For messages: "a per-face quantity", "a per-vertex Vector3 quantity", "a real sparse matrix",
+// "a single number".
+std::string describeQuantityKind(const QuantityInfo& quantity);
+
 } // namespace cli
 } // namespace meshq

@@ -19,7 +19,7 @@ std::string formatDuration(double seconds) {
   return text;
 }
 
-// A watcher thread: silent for the first second, then "meshq: <label> … 2.5 s" rewritten in place
+// A watcher thread: silent for the first second, then "meshq: <label> ... 2.5 s" rewritten in place
 // four times a second; on completion the line is finished with the final time.
 class StepTimer::ProgressLine {
 public:
@@ -40,11 +40,11 @@ private:
     if (wake.wait_for(lock, std::chrono::seconds(1), [this]() { return finished; })) return;
     for (;;) {
       double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      std::fprintf(stderr, "\rmeshq: %s … %.1f s", label.c_str(), elapsed);
+      std::fprintf(stderr, "\rmeshq: %s ... %.1f s", label.c_str(), elapsed);
       std::fflush(stderr);
       if (wake.wait_for(lock, std::chrono::milliseconds(250), [this]() { return finished; })) {
         elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        std::fprintf(stderr, "\rmeshq: %s … done in %.1f s\n", label.c_str(), elapsed);
+        std::fprintf(stderr, "\rmeshq: %s ... done in %.1f s\n", label.c_str(), elapsed);
         std::fflush(stderr);
         return;
       }

@@ -1,5 +1,7 @@
 #include "surface_input.h"
 
+#include "text_format.h"
+
 #include "geometrycentral/surface/meshio.h"
 
 #include <stdexcept>
@@ -28,6 +30,24 @@ SurfaceInput readSurfaceFile(const std::string& path, bool manifold) {
     throw std::runtime_error(message);
   }
   return input;
+}
+
+QuantityValues computeQuantity(const QuantityInfo& quantity, SurfaceInput& input) {
+  try {
+    return quantity.evaluate(*input.geometry);
+  } catch (const std::exception& e) {
+    std::string reason = singleLine(e.what());
+    const std::string ownPrefix = quantity.name + ": "; // library messages often start with the name
+    if (reason.compare(0, ownPrefix.size(), ownPrefix) == 0) reason.erase(0, ownPrefix.size());
+    throw std::runtime_error(input.description + ": cannot compute " + quantity.name + ": " + reason);
+  }
+}
+
+std::vector<geometrycentral::Vector3> vertexPositionList(SurfaceInput& input) {
+  QuantityValues positions = computeQuantity(findQuantity("vertexPositions"), input);
+  std::vector<geometrycentral::Vector3> list(positions.nElements);
+  for (size_t i = 0; i < list.size(); i++) list[i] = {positions.at(i, 0), positions.at(i, 1), positions.at(i, 2)};
+  return list;
 }
 
 } // namespace cli

@@ -1,12 +1,15 @@
 #pragma once
-// Where a command's surface comes from: a mesh file (general or manifold reader), or the built-in
-// torus generated in memory.
+// Where a command's surface comes from — a mesh file (general or manifold reader), or the built-in
+// torus generated in memory — and evaluating registry quantities on it.
+
+#include "quantity_registry.h"
 
 #include "geometrycentral/surface/surface_mesh.h"
 #include "geometrycentral/surface/vertex_position_geometry.h"
 
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace meshq {
 namespace cli {
@@ -20,6 +23,13 @@ struct SurfaceInput {
 
 // Reads `path` with readManifoldSurfaceMesh (manifold) or readSurfaceMesh. Errors name the file.
 SurfaceInput readSurfaceFile(const std::string& path, bool manifold);
+
+// The quantity's values on this surface; a library error is re-thrown as
+// "<surface>: cannot compute <quantity>: <reason>" on one line.
+QuantityValues computeQuantity(const QuantityInfo& quantity, SurfaceInput& input);
+
+// The vertex positions in dense order (the registry's vertexPositions).
+std::vector<geometrycentral::Vector3> vertexPositionList(SurfaceInput& input);
 
 } // namespace cli
 } // namespace meshq

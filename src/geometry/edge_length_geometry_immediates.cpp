@@ -22,8 +22,8 @@ std::array<double, 3> triangleSideLengths(const EdgeData<double>& lengths, Halfe
   Halfedge h2 = h1.next();
   if (h2.next() != h) {
     throw std::runtime_error(std::string(quantity) + ": faces must be triangular (face " +
-                             std::to_string(h.face().getIndex()) + " has degree " +
-                             std::to_string(h.face().degree()) + ")");
+                             std::to_string(h.face().getIndex()) + " has degree " + std::to_string(h.face().degree()) +
+                             ")");
   }
   return {lengths[h.edge()], lengths[h1.edge()], lengths[h2.edge()]};
 }

@@ -95,11 +95,12 @@ void EmbeddedGeometryInterface::computeVertexTangentBasis() {
   vertexPositionsQ.ensureHave();
   vertexNormalsQ.ensureHave();
   halfedgeVectorsInVertexQ.ensureHave();
+  cornerScaledAnglesQ.ensureHave();
   vertexTangentBasis = VertexData<TangentBasis>(mesh);
   MeshView view(mesh);
   vertexTangentBasesFromVertexVectors(view, OutgoingHalfedges(view), vertexPositions.raw().data(),
                                       vertexNormals.raw().data(), halfedgeVectorsInVertex.raw().data(),
-                                      vertexTangentBasis.raw().data());
+                                      cornerScaledAngles.raw().data(), vertexTangentBasis.raw().data());
 }
 
 void EmbeddedGeometryInterface::computeVertexDualMeanCurvatureNormals() {

@@ -18,7 +18,7 @@ void ExtrinsicGeometryInterface::computeVertexMeanCurvatures() {
   vertexMeanCurvatures = VertexData<double>(mesh);
   MeshView view(mesh);
   meanCurvaturesFromDihedralAngles(view, OutgoingHalfedges(view), edgeLengths.raw().data(),
-                              edgeDihedralAngles.raw().data(), vertexMeanCurvatures.raw().data());
+                                   edgeDihedralAngles.raw().data(), vertexMeanCurvatures.raw().data());
 }
 
 void ExtrinsicGeometryInterface::computeVertexMinPrincipalCurvatures() {
@@ -26,9 +26,9 @@ void ExtrinsicGeometryInterface::computeVertexMinPrincipalCurvatures() {
   vertexGaussianCurvaturesQ.ensureHave();
   vertexDualAreasQ.ensureHave();
   vertexMinPrincipalCurvatures = VertexData<double>(mesh);
-  principalCurvaturesFromMeanAndGaussian(mesh.nVerticesCapacity(), PrincipalCurvature::Min, vertexMeanCurvatures.raw().data(),
-                                   vertexGaussianCurvatures.raw().data(), vertexDualAreas.raw().data(),
-                                   vertexMinPrincipalCurvatures.raw().data());
+  principalCurvaturesFromMeanAndGaussian(mesh.nVerticesCapacity(), PrincipalCurvature::Min,
+                                         vertexMeanCurvatures.raw().data(), vertexGaussianCurvatures.raw().data(),
+                                         vertexDualAreas.raw().data(), vertexMinPrincipalCurvatures.raw().data());
 }
 
 void ExtrinsicGeometryInterface::computeVertexMaxPrincipalCurvatures() {
@@ -36,9 +36,9 @@ void ExtrinsicGeometryInterface::computeVertexMaxPrincipalCurvatures() {
   vertexGaussianCurvaturesQ.ensureHave();
   vertexDualAreasQ.ensureHave();
   vertexMaxPrincipalCurvatures = VertexData<double>(mesh);
-  principalCurvaturesFromMeanAndGaussian(mesh.nVerticesCapacity(), PrincipalCurvature::Max, vertexMeanCurvatures.raw().data(),
-                                   vertexGaussianCurvatures.raw().data(), vertexDualAreas.raw().data(),
-                                   vertexMaxPrincipalCurvatures.raw().data());
+  principalCurvaturesFromMeanAndGaussian(mesh.nVerticesCapacity(), PrincipalCurvature::Max,
+                                         vertexMeanCurvatures.raw().data(), vertexGaussianCurvatures.raw().data(),
+                                         vertexDualAreas.raw().data(), vertexMaxPrincipalCurvatures.raw().data());
 }
 
 // On a general mesh the vertex frames exist where the vertex is manifold and oriented; elsewhere
@@ -50,8 +50,8 @@ void ExtrinsicGeometryInterface::computeVertexPrincipalCurvatureDirections() {
   vertexPrincipalCurvatureDirections = VertexData<Vector2>(mesh);
   MeshView view(mesh);
   vertexPrincipalDirectionsFromDihedralAngles(view, OutgoingHalfedges(view), edgeLengths.raw().data(),
-                                            edgeDihedralAngles.raw().data(), halfedgeVectorsInVertex.raw().data(),
-                                            vertexPrincipalCurvatureDirections.raw().data());
+                                              edgeDihedralAngles.raw().data(), halfedgeVectorsInVertex.raw().data(),
+                                              vertexPrincipalCurvatureDirections.raw().data());
 }
 
 void ExtrinsicGeometryInterface::computeFacePrincipalCurvatureDirections() {
@@ -62,8 +62,8 @@ void ExtrinsicGeometryInterface::computeFacePrincipalCurvatureDirections() {
   halfedgeVectorsInFaceQ.ensureHave();
   facePrincipalCurvatureDirections = FaceData<Vector2>(mesh);
   facePrincipalDirectionsFromDihedralAngles(view, edgeLengths.raw().data(), edgeDihedralAngles.raw().data(),
-                                          halfedgeVectorsInFace.raw().data(),
-                                          facePrincipalCurvatureDirections.raw().data());
+                                            halfedgeVectorsInFace.raw().data(),
+                                            facePrincipalCurvatureDirections.raw().data());
 }
 
 } // namespace surface

@@ -23,9 +23,9 @@ IntrinsicGeometryInterface::IntrinsicGeometryInterface(SurfaceMesh& mesh_) : Bas
 }
 
 void IntrinsicGeometryInterface::computeFaceAreas() {
-  edgeLengthsQ.ensureHave();
   MeshView view(mesh);
   requireTriangular(view, "faceAreas");
+  edgeLengthsQ.ensureHave();
   faceAreas = FaceData<double>(mesh);
   faceAreasFromLengths(view, edgeLengths.raw().data(), faceAreas.raw().data());
 }
@@ -37,9 +37,9 @@ void IntrinsicGeometryInterface::computeVertexDualAreas() {
 }
 
 void IntrinsicGeometryInterface::computeCornerAngles() {
-  edgeLengthsQ.ensureHave();
   MeshView view(mesh);
   requireTriangular(view, "cornerAngles");
+  edgeLengthsQ.ensureHave();
   cornerAngles = CornerData<double>(mesh);
   cornerAnglesFromLengths(view, edgeLengths.raw().data(), cornerAngles.raw().data());
 }
@@ -56,24 +56,24 @@ void IntrinsicGeometryInterface::computeCornerScaledAngles() {
   MeshView view(mesh);
   cornerScaledAngles = CornerData<double>(mesh);
   cornerScaledAnglesFromAngleSums(view, cornerAngles.raw().data(), vertexAngleSums.raw().data(),
-                     vertexBoundaryFlags(view).data(), cornerScaledAngles.raw().data());
+                                  vertexBoundaryFlags(view).data(), cornerScaledAngles.raw().data());
 }
 
 void IntrinsicGeometryInterface::computeHalfedgeCotanWeights() {
-  edgeLengthsQ.ensureHave();
-  faceAreasQ.ensureHave();
   MeshView view(mesh);
   requireTriangular(view, "halfedgeCotanWeights");
+  edgeLengthsQ.ensureHave();
+  faceAreasQ.ensureHave();
   halfedgeCotanWeights = HalfedgeData<double>(mesh);
   halfedgeCotanWeightsFromLengths(view, edgeLengths.raw().data(), faceAreas.raw().data(),
                                   halfedgeCotanWeights.raw().data());
 }
 
 void IntrinsicGeometryInterface::computeEdgeCotanWeights() {
-  edgeLengthsQ.ensureHave();
-  faceAreasQ.ensureHave();
   MeshView view(mesh);
   requireTriangular(view, "edgeCotanWeights");
+  edgeLengthsQ.ensureHave();
+  faceAreasQ.ensureHave();
   edgeCotanWeights = EdgeData<double>(mesh);
   edgeCotanWeightsFromLengths(view, edgeLengths.raw().data(), faceAreas.raw().data(), edgeCotanWeights.raw().data());
 }
@@ -97,13 +97,13 @@ void IntrinsicGeometryInterface::computeVertexGaussianCurvatures() {
   MeshView view(mesh);
   vertexGaussianCurvatures = VertexData<double>(mesh);
   vertexAngleDefects(view, vertexAngleSums.raw().data(), vertexBoundaryFlags(view).data(),
-                           vertexGaussianCurvatures.raw().data());
+                     vertexGaussianCurvatures.raw().data());
 }
 
 void IntrinsicGeometryInterface::computeFaceGaussianCurvatures() {
-  cornerScaledAnglesQ.ensureHave();
   MeshView view(mesh);
   requireTriangular(view, "faceGaussianCurvatures");
+  cornerScaledAnglesQ.ensureHave();
   faceGaussianCurvatures = FaceData<double>(mesh);
   faceAngleDefects(view, cornerScaledAngles.raw().data(), faceGaussianCurvatures.raw().data());
 }

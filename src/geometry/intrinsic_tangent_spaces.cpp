@@ -12,10 +12,10 @@ namespace geometrycentral {
 namespace surface {
 
 void IntrinsicGeometryInterface::computeHalfedgeVectorsInFace() {
-  edgeLengthsQ.ensureHave();
-  faceAreasQ.ensureHave();
   MeshView view(mesh);
   requireTriangular(view, "halfedgeVectorsInFace");
+  edgeLengthsQ.ensureHave();
+  faceAreasQ.ensureHave();
   halfedgeVectorsInFace = HalfedgeData<Vector2>(mesh);
   halfedgeVectorsInFaceFromLengths(view, edgeLengths.raw().data(), faceAreas.raw().data(),
                                    halfedgeVectorsInFace.raw().data());

@@ -20,6 +20,9 @@ struct MeshView {
   const size_t* fHalfedge;
   const size_t* eHalfedge; // general meshes only
   bool implicitTwin;
+  // Every face is a triangle: Σ face degrees = 3F, since every degree is at least 3. Lets kernels
+  // skip the per-face degree walk (a dependent random load) on triangle meshes.
+  bool allTriangles;
 
   explicit MeshView(const SurfaceMesh& mesh)
       : nVertices(mesh.nVerticesCapacity()), nHalfedges(mesh.nHalfedgesCapacity()), nEdges(mesh.nEdgesCapacity()),
@@ -27,7 +30,7 @@ struct MeshView {
         heFace(mesh.rawHalfedgeFace().data()), heEdge(mesh.rawHalfedgeEdge().data()),
         heSibling(mesh.rawHalfedgeSibling().data()), vHalfedge(mesh.rawVertexHalfedge().data()),
         fHalfedge(mesh.rawFaceHalfedge().data()), eHalfedge(mesh.rawEdgeHalfedge().data()),
-        implicitTwin(mesh.usesImplicitTwin()) {}
+        implicitTwin(mesh.usesImplicitTwin()), allTriangles(mesh.nInteriorHalfedges() == 3 * mesh.nFaces()) {}
 
   size_t tail(size_t h) const { return heVertex[h]; }
   size_t tip(size_t h) const { return heVertex[heNext[h]]; }

@@ -22,6 +22,7 @@ inline void requireTriangularFace(const MeshView& m, size_t f, const char* quant
 
 // The same for every face; the message names the first non-triangular one.
 inline void requireTriangular(const MeshView& m, const char* quantity) {
+  if (m.allTriangles) return;
   for (size_t f = 0; f < m.nFaces; f++) requireTriangularFace(m, f, quantity);
 }
 

@@ -1,17 +1,17 @@
 #pragma once
-// CouplingPattern: direct compressed-column (CSC) assembly of the square sparse operators.
+// Direct compressed-column (CSC) assembly of the square sparse operators from "couplings".
 //
 // Their nonzeros are the diagonal plus, for each coupling k between two indices a_k and b_k, the
 // entries (a_k, b_k) and (b_k, a_k): a vertex and its neighbours (couplings = edges), the edges
 // sharing a face (couplings = corners), the faces sharing an edge (couplings = interior edges).
 //
-// The pattern comes straight from the couplings (counting sort by column, then a small sort
-// inside each column), with no triplet list. assemble() then fills every column in parallel,
-// each column gathering all the contributions it receives, so a thread writes only its own
-// columns and the result is bitwise identical for any thread count. As with Eigen's
+// No triplet list: the couplings are bucketed by column with a counting sort, each column's few
+// entries are sorted by row, and the values are then gathered column by column in parallel, each
+// column summing every contribution it receives in row order. A thread writes only its own
+// columns, so the result is bitwise identical for any thread count. As with Eigen's
 // setFromTriplets, couplings that land on the same entry add up (multi-edges of a Δ-complex), a
 // coupling with a_k == b_k lands on the diagonal, zeros are stored, and every diagonal entry is
-// stored even without couplings.
+// stored, even in a column without couplings.
 
 #include "geometrycentral/utilities/utilities.h"
 
@@ -19,6 +19,10 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <utility>
 #include <vector>
 
 namespace geometrycentral {
@@ -32,50 +36,87 @@ struct CouplingContribution {
   T offDiagonal;
 };
 
-class CouplingPattern {
-public:
-  // Coupling k joins ends[2k] and ends[2k + 1] (both < n); ends[2k] == INVALID_IND means absent.
-  CouplingPattern(size_t n, const std::vector<size_t>& ends);
-
-  size_t size() const { return n; }
-  size_t nonZeros() const { return inner.size(); }
-
-  // The n×n matrix; contribution(k, side) is coupling k's CouplingContribution<T> to the column
-  // of its end ends[2k + side] (side 0 or 1).
-  template <typename T, typename ContributionF>
-  Eigen::SparseMatrix<T> assemble(ContributionF contribution) const;
-
-private:
-  using StorageIndex = Eigen::SparseMatrix<double>::StorageIndex;
-
-  size_t n;
-  std::vector<StorageIndex> outer, inner; // the CSC structure
-  std::vector<StorageIndex> diagonalSlot; // position of (c, c) among the values
-  // The couplings at column c are incidences [incidenceStart[c], incidenceStart[c + 1]): each
-  // holds 2k + side, sorted by the other end, and the position of the entry (other end, c).
-  std::vector<size_t> incidenceStart;
-  std::vector<size_t> incidence;
-  std::vector<StorageIndex> incidenceSlot;
+// The incidences of each column: key = (row << 32) | (2k + side), where column ends[2k + side]
+// meets coupling k and row is the other end; sorted by row, then coupling, within a column.
+struct CouplingColumns {
+  std::vector<uint32_t> start;      // column c: keys[start[c] .. start[c + 1])
+  std::unique_ptr<uint64_t[]> keys; // uninitialised until bucketed
+  std::vector<Eigen::SparseMatrix<double>::StorageIndex> outer; // the CSC column starts
 };
 
-template <typename T, typename ContributionF>
-Eigen::SparseMatrix<T> CouplingPattern::assemble(ContributionF contribution) const {
-  Eigen::SparseMatrix<T> matrix(n, n);
-  matrix.resizeNonZeros(inner.size());
-  std::copy(outer.begin(), outer.end(), matrix.outerIndexPtr());
-  std::copy(inner.begin(), inner.end(), matrix.innerIndexPtr());
-  T* values = matrix.valuePtr();
+// Sorts each column's keys and computes the CSC column starts (the distinct rows, diagonal included).
+void finishCouplingColumns(CouplingColumns& columns);
 
-#pragma omp parallel for schedule(static)
-  for (size_t c = 0; c < n; c++) {
-    std::fill(values + outer[c], values + outer[c + 1], T(0));
-    for (size_t i = incidenceStart[c]; i < incidenceStart[c + 1]; i++) {
-      CouplingContribution<T> add = contribution(incidence[i] / 2, static_cast<int>(incidence[i] % 2));
-      values[diagonalSlot[c]] += add.diagonal;
-      values[incidenceSlot[i]] += add.offDiagonal;
+// Writes into `matrix` the n×n matrix of nCouplings couplings. ends(k) gives the pair {a_k, b_k}
+// (a_k == INVALID_IND: no coupling); contribution(k, side) gives coupling k's
+// CouplingContribution<T> to the column of its end a_k (side 0) or b_k (side 1).
+template <typename T, typename EndsF, typename ContributionF>
+void assembleCoupledMatrix(size_t n, size_t nCouplings, EndsF ends, ContributionF contribution,
+                           Eigen::SparseMatrix<T>& matrix) {
+  using StorageIndex = Eigen::SparseMatrix<double>::StorageIndex;
+  if (n >= (uint64_t(1) << 31) || 2 * nCouplings >= (uint64_t(1) << 32)) {
+    throw std::runtime_error("sparse operator: the mesh is too large for Eigen's 32-bit indices");
+  }
+
+  // Bucket the incidences by column (counting sort, couplings in increasing order).
+  CouplingColumns columns;
+  columns.start.assign(n + 1, 0);
+  for (size_t k = 0; k < nCouplings; k++) {
+    std::pair<size_t, size_t> ab = ends(k);
+    if (ab.first == INVALID_IND) continue;
+    columns.start[ab.first + 1]++;
+    columns.start[ab.second + 1]++;
+  }
+  for (size_t c = 0; c < n; c++) columns.start[c + 1] += columns.start[c];
+  columns.keys.reset(new uint64_t[columns.start[n]]);
+  {
+    std::vector<uint32_t> cursor(columns.start.begin(), columns.start.end() - 1);
+    for (size_t k = 0; k < nCouplings; k++) {
+      std::pair<size_t, size_t> ab = ends(k);
+      if (ab.first == INVALID_IND) continue;
+      columns.keys[cursor[ab.first]++] = (uint64_t(ab.second) << 32) | (2 * k);
+      columns.keys[cursor[ab.second]++] = (uint64_t(ab.first) << 32) | (2 * k + 1);
     }
   }
-  return matrix;
+  finishCouplingColumns(columns);
+
+  // Gather each column: its rows in increasing order, the diagonal among them.
+  const size_t nnz = columns.outer[n];
+  matrix.resize(n, n);
+  matrix.resizeNonZeros(nnz);
+  std::copy(columns.outer.begin(), columns.outer.end(), matrix.outerIndexPtr());
+  StorageIndex* inner = matrix.innerIndexPtr();
+  T* values = matrix.valuePtr();
+#pragma omp parallel for schedule(static)
+  for (size_t c = 0; c < n; c++) {
+    StorageIndex pos = columns.outer[c], diagonalPos = -1;
+    T diagonal = T(0);
+    uint64_t previousRow = UINT64_MAX;
+    for (uint32_t i = columns.start[c]; i < columns.start[c + 1]; i++) {
+      const uint64_t key = columns.keys[i], row = key >> 32;
+      const uint32_t incidence = static_cast<uint32_t>(key);
+      CouplingContribution<T> add = contribution(incidence / 2, static_cast<int>(incidence % 2));
+      diagonal += add.diagonal;
+      if (diagonalPos < 0 && row >= c) {
+        inner[pos] = static_cast<StorageIndex>(c);
+        diagonalPos = pos++;
+      }
+      if (row == c) {
+        diagonal += add.offDiagonal;
+      } else if (row == previousRow) {
+        values[pos - 1] += add.offDiagonal;
+      } else {
+        inner[pos] = static_cast<StorageIndex>(row);
+        values[pos++] = add.offDiagonal;
+        previousRow = row;
+      }
+    }
+    if (diagonalPos < 0) {
+      inner[pos] = static_cast<StorageIndex>(c);
+      diagonalPos = pos++;
+    }
+    values[diagonalPos] = diagonal;
+  }
 }
 
 } // namespace surface

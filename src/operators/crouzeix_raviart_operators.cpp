@@ -6,43 +6,43 @@
 #include "operators/diagonal_matrices.h"
 #include "operators/edge_walks.h"
 
+#include <utility>
 #include <vector>
 
 namespace geometrycentral {
 namespace surface {
 
 namespace {
-// One coupling per interior halfedge h (the corner opposite it), between a = e(h.next()) (side 0)
-// and b = e(h.next().next()).
-CouplingPattern edgesAtCornerPattern(const MeshView& m) {
-  std::vector<size_t> ends(2 * m.nHalfedges);
-#pragma omp parallel for schedule(static)
-  for (size_t h = 0; h < m.nHalfedges; h++) {
-    bool interior = m.isInterior(h);
+// An E×E matrix with one coupling per interior halfedge h (the corner opposite it), between
+// a = e(h.next()) (side 0) and b = e(h.next().next()).
+template <typename T, typename ContributionF>
+void assembleOnCorners(const MeshView& m, ContributionF contribution, Eigen::SparseMatrix<T>& matrix) {
+  auto ends = [&](size_t h) {
+    if (!m.isInterior(h)) return std::make_pair(INVALID_IND, INVALID_IND);
     size_t hA = m.heNext[h];
-    ends[2 * h] = interior ? m.edge(hA) : INVALID_IND;
-    ends[2 * h + 1] = interior ? m.edge(m.heNext[hA]) : INVALID_IND;
-  }
-  return CouplingPattern(m.nEdges, ends);
+    return std::make_pair(m.edge(hA), m.edge(m.heNext[hA]));
+  };
+  assembleCoupledMatrix<T>(m.nEdges, m.nHalfedges, ends, contribution, matrix);
 }
 } // namespace
 
-Eigen::SparseMatrix<double> assembleCrouzeixRaviartLaplacian(const MeshView& m, const double* halfedgeCotanWeights) {
-  return edgesAtCornerPattern(m).assemble<double>([&](size_t h, int) {
+void assembleCrouzeixRaviartLaplacian(const MeshView& m, const double* halfedgeCotanWeights,
+                                      Eigen::SparseMatrix<double>& L) {
+  auto contribution = [&](size_t h, int) {
     double w = 4. * halfedgeCotanWeights[h];
     return CouplingContribution<double>{w, -w};
-  });
+  };
+  assembleOnCorners<double>(m, contribution, L);
 }
 
-Eigen::SparseMatrix<double> assembleCrouzeixRaviartMassMatrix(const MeshView& m, const double* faceAreas) {
+void assembleCrouzeixRaviartMassMatrix(const MeshView& m, const double* faceAreas, Eigen::SparseMatrix<double>& M) {
   std::vector<double> edgeAreas = edgeFaceAreaSums(m, faceAreas);
-  return diagonalMatrixFrom(m.nEdges, [&](size_t e) { return edgeAreas[e] / 3.; });
+  diagonalMatrixFrom(m.nEdges, [&](size_t e) { return edgeAreas[e] / 3.; }, M);
 }
 
-Eigen::SparseMatrix<std::complex<double>> assembleCrouzeixRaviartConnectionLaplacian(const MeshView& m,
-                                                                                   const double* halfedgeCotanWeights,
-                                                                                   const double* edgeLengths,
-                                                                                   const double* faceAreas) {
+void assembleCrouzeixRaviartConnectionLaplacian(const MeshView& m, const double* halfedgeCotanWeights,
+                                                const double* edgeLengths, const double* faceAreas,
+                                                Eigen::SparseMatrix<std::complex<double>>& L) {
   using Complex = std::complex<double>;
   // −w·ρ·s for the corner opposite h: the entry (a, b); the entry (b, a) is its conjugate.
   auto rowAColumnB = [&](size_t h) {
@@ -53,10 +53,11 @@ Eigen::SparseMatrix<std::complex<double>> assembleCrouzeixRaviartConnectionLapla
     double s = halfedgeOrientation(m, hA) == halfedgeOrientation(m, hB) ? 1. : -1.;
     return -4. * halfedgeCotanWeights[h] * s * Complex(-cosTheta, sinTheta);
   };
-  return edgesAtCornerPattern(m).assemble<Complex>([&](size_t h, int side) {
+  auto contribution = [&](size_t h, int side) {
     Complex entry = rowAColumnB(h);
     return CouplingContribution<Complex>{Complex(4. * halfedgeCotanWeights[h]), side == 1 ? entry : std::conj(entry)};
-  });
+  };
+  assembleOnCorners<Complex>(m, contribution, L);
 }
 
 } // namespace surface

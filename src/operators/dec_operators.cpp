@@ -1,8 +1,9 @@
-// Exterior derivatives (see dec_operators.h), written row by row and converted to column storage.
+// Exterior derivatives (see dec_operators.h), written straight into compressed columns.
 
 #include "operators/dec_operators.h"
 
-#include <algorithm>
+#include "operators/edge_walks.h"
+
 #include <utility>
 #include <vector>
 
@@ -12,50 +13,48 @@ namespace surface {
 namespace {
 using StorageIndex = Eigen::SparseMatrix<double>::StorageIndex;
 
-// A matrix with `perRow` entries in each row, given as (column, value) pairs row after row; Eigen's
-// change of storage order transposes it into compressed columns with increasing rows.
-Eigen::SparseMatrix<double> fromRows(size_t nRows, size_t nCols, size_t perRow,
-                                     std::vector<std::pair<StorageIndex, double>>& entries) {
-  std::vector<StorageIndex> rowStart(nRows + 1), cols(entries.size());
-  std::vector<double> values(entries.size());
-#pragma omp parallel for schedule(static)
+// The nRows×nCols matrix whose row r holds perRow entries entry(r, s) = {column, value}, s < perRow.
+// A counting sort of the entries by column, visiting rows in increasing order, leaves each
+// column's rows sorted.
+template <typename EntryF>
+void fromRows(size_t nRows, size_t nCols, size_t perRow, EntryF entry, Eigen::SparseMatrix<double>& matrix) {
+  matrix.resize(nRows, nCols);
+  matrix.resizeNonZeros(nRows * perRow);
+  StorageIndex* outer = matrix.outerIndexPtr();
+  StorageIndex* inner = matrix.innerIndexPtr();
+  double* values = matrix.valuePtr();
+  std::fill(outer, outer + nCols + 1, 0);
   for (size_t r = 0; r < nRows; r++) {
-    auto first = entries.begin() + r * perRow;
-    std::sort(first, first + perRow);
-    for (size_t k = r * perRow; k < (r + 1) * perRow; k++) {
-      cols[k] = entries[k].first;
-      values[k] = entries[k].second;
-    }
-    rowStart[r + 1] = static_cast<StorageIndex>((r + 1) * perRow);
+    for (size_t s = 0; s < perRow; s++) outer[entry(r, s).first + 1]++;
   }
-  Eigen::Map<const Eigen::SparseMatrix<double, Eigen::RowMajor>> rowMajor(
-      nRows, nCols, static_cast<Eigen::Index>(entries.size()), rowStart.data(), cols.data(), values.data());
-  return Eigen::SparseMatrix<double>(rowMajor);
+  for (size_t c = 0; c < nCols; c++) outer[c + 1] += outer[c];
+  std::vector<StorageIndex> cursor(outer, outer + nCols);
+  for (size_t r = 0; r < nRows; r++) {
+    for (size_t s = 0; s < perRow; s++) {
+      std::pair<size_t, double> e = entry(r, s);
+      StorageIndex pos = cursor[e.first]++;
+      inner[pos] = static_cast<StorageIndex>(r);
+      values[pos] = e.second;
+    }
+  }
 }
 } // namespace
 
-Eigen::SparseMatrix<double> assembleD0(const MeshView& m) {
-  std::vector<std::pair<StorageIndex, double>> entries(2 * m.nEdges);
-#pragma omp parallel for schedule(static)
-  for (size_t e = 0; e < m.nEdges; e++) {
+void assembleD0(const MeshView& m, Eigen::SparseMatrix<double>& d0) {
+  auto entry = [&](size_t e, size_t s) {
     size_t h = m.edgeHalfedge(e);
-    entries[2 * e] = {static_cast<StorageIndex>(m.tail(h)), -1.};
-    entries[2 * e + 1] = {static_cast<StorageIndex>(m.tip(h)), 1.};
-  }
-  return fromRows(m.nEdges, m.nVertices, 2, entries);
+    return s == 0 ? std::make_pair(m.tail(h), -1.) : std::make_pair(m.tip(h), 1.);
+  };
+  fromRows(m.nEdges, m.nVertices, 2, entry, d0);
 }
 
-Eigen::SparseMatrix<double> assembleD1(const MeshView& m) {
-  std::vector<std::pair<StorageIndex, double>> entries(3 * m.nFaces);
-#pragma omp parallel for schedule(static)
-  for (size_t f = 0; f < m.nFaces; f++) {
+void assembleD1(const MeshView& m, Eigen::SparseMatrix<double>& d1) {
+  auto entry = [&](size_t f, size_t s) {
     size_t h = m.fHalfedge[f];
-    for (size_t side = 0; side < 3; side++, h = m.heNext[h]) {
-      size_t e = m.edge(h);
-      entries[3 * f + side] = {static_cast<StorageIndex>(e), m.edgeHalfedge(e) == h ? 1. : -1.};
-    }
-  }
-  return fromRows(m.nFaces, m.nEdges, 3, entries);
+    for (; s > 0; s--) h = m.heNext[h];
+    return std::make_pair(m.edge(h), halfedgeOrientation(m, h) ? 1. : -1.);
+  };
+  fromRows(m.nFaces, m.nEdges, 3, entry, d1);
 }
 
 } // namespace surface

@@ -12,11 +12,14 @@ namespace geometrycentral {
 namespace surface {
 
 // d0 (E×V): row e holds −1 at the tail and +1 at the tip of e.halfedge().
-Eigen::SparseMatrix<double> assembleD0(const MeshView& m);
+void assembleD0(const MeshView& m, Eigen::SparseMatrix<double>& d0);
 
-// d1 (F×E): row f holds, for each side h of f, +1 if h is its edge's halfedge() and −1 otherwise.
-// d1·d0 = 0 exactly: around a face each vertex is entered once and left once.
-Eigen::SparseMatrix<double> assembleD1(const MeshView& m);
+// d1 (F×E): row f holds, for each side h of f, +1 if h points the same way as its edge's
+// halfedge() and −1 otherwise, so d1·d0 = 0 exactly on every mesh (around a face each vertex is
+// entered once and left once). On consistently oriented meshes this is the reference's "+1 iff h
+// is e.halfedge()"; the reference breaks d1·d0 = 0 where two sides of an edge run the same way
+// (non-orientable or inconsistently oriented general meshes, non-manifold edges).
+void assembleD1(const MeshView& m, Eigen::SparseMatrix<double>& d1);
 
 } // namespace surface
 } // namespace geometrycentral

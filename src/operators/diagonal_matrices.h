@@ -10,11 +10,11 @@
 namespace geometrycentral {
 namespace surface {
 
-// diag(entry(0), …, entry(n − 1)).
+// matrix = diag(entry(0), …, entry(n − 1)).
 template <typename EntryF>
-Eigen::SparseMatrix<double> diagonalMatrixFrom(size_t n, EntryF entry) {
+void diagonalMatrixFrom(size_t n, EntryF entry, Eigen::SparseMatrix<double>& matrix) {
   using StorageIndex = Eigen::SparseMatrix<double>::StorageIndex;
-  Eigen::SparseMatrix<double> matrix(n, n);
+  matrix.resize(n, n);
   matrix.resizeNonZeros(n);
   StorageIndex* outer = matrix.outerIndexPtr();
   StorageIndex* inner = matrix.innerIndexPtr();
@@ -25,17 +25,28 @@ Eigen::SparseMatrix<double> diagonalMatrixFrom(size_t n, EntryF entry) {
     values[i] = entry(i);
   }
   outer[n] = static_cast<StorageIndex>(n);
+}
+
+// matrix = diag(values[0 .. n)).
+inline void diagonalMatrix(const double* values, size_t n, Eigen::SparseMatrix<double>& matrix) {
+  diagonalMatrixFrom(n, [values](size_t i) { return values[i]; }, matrix);
+}
+
+// matrix = diag(1 / values[i]): a zero gives inf (the inverse Hodge stars).
+inline void reciprocalDiagonalMatrix(const double* values, size_t n, Eigen::SparseMatrix<double>& matrix) {
+  diagonalMatrixFrom(n, [values](size_t i) { return 1. / values[i]; }, matrix);
+}
+
+// The same, returned (assigning the result copies it: Eigen 3.4 sparse matrices have no move).
+inline Eigen::SparseMatrix<double> diagonalMatrix(const double* values, size_t n) {
+  Eigen::SparseMatrix<double> matrix;
+  diagonalMatrix(values, n, matrix);
   return matrix;
 }
-
-// diag(values[0 .. n)).
-inline Eigen::SparseMatrix<double> diagonalMatrix(const double* values, size_t n) {
-  return diagonalMatrixFrom(n, [values](size_t i) { return values[i]; });
-}
-
-// diag(1 / values[i]): a zero gives inf (the inverse Hodge stars).
 inline Eigen::SparseMatrix<double> reciprocalDiagonalMatrix(const double* values, size_t n) {
-  return diagonalMatrixFrom(n, [values](size_t i) { return 1. / values[i]; });
+  Eigen::SparseMatrix<double> matrix;
+  reciprocalDiagonalMatrix(values, n, matrix);
+  return matrix;
 }
 
 } // namespace surface

@@ -16,8 +16,8 @@ namespace surface {
 // in face f and b = its twin in face g, L_ff += 1, L_gg += 1, L_gf = −T[a] and L_fg = −conj(T[a]),
 // T = transportAcross (from h.face()'s frame to h.twin().face()'s), so the matrix is exactly
 // Hermitian. Boundary and non-manifold edges couple nothing. Triangle meshes.
-Eigen::SparseMatrix<std::complex<double>> assembleFaceConnectionLaplacian(const MeshView& m,
-                                                                        const Vector2* transportAcross);
+void assembleFaceConnectionLaplacian(const MeshView& m, const Vector2* transportAcross,
+                                     Eigen::SparseMatrix<std::complex<double>>& L);
 
 } // namespace surface
 } // namespace geometrycentral

@@ -36,51 +36,51 @@ MeshView triangleOperatorView(const SurfaceMesh& mesh, const char* quantity) {
 void IntrinsicGeometryInterface::computeCotanLaplacian() {
   MeshView view = triangleOperatorView(mesh, "cotanLaplacian");
   edgeCotanWeightsQ.ensureHave();
-  cotanLaplacian = assembleCotanLaplacian(view, edgeCotanWeights.raw().data());
+  assembleCotanLaplacian(view, edgeCotanWeights.raw().data(), cotanLaplacian);
 }
 
 void IntrinsicGeometryInterface::computeVertexLumpedMassMatrix() {
   MeshView view = operatorView(mesh, "vertexLumpedMassMatrix");
   vertexDualAreasQ.ensureHave();
-  vertexLumpedMassMatrix = diagonalMatrix(vertexDualAreas.raw().data(), view.nVertices);
+  diagonalMatrix(vertexDualAreas.raw().data(), view.nVertices, vertexLumpedMassMatrix);
 }
 
 void IntrinsicGeometryInterface::computeVertexGalerkinMassMatrix() {
   MeshView view = triangleOperatorView(mesh, "vertexGalerkinMassMatrix");
   faceAreasQ.ensureHave();
-  vertexGalerkinMassMatrix = assembleVertexGalerkinMassMatrix(view, faceAreas.raw().data());
+  assembleVertexGalerkinMassMatrix(view, faceAreas.raw().data(), vertexGalerkinMassMatrix);
 }
 
 void IntrinsicGeometryInterface::computeVertexConnectionLaplacian() {
   MeshView view = triangleOperatorView(mesh, "vertexConnectionLaplacian");
   edgeCotanWeightsQ.ensureHave();
   transportVectorsAlongHalfedgeQ.ensureHave();
-  vertexConnectionLaplacian = assembleVertexConnectionLaplacian(view, edgeCotanWeights.raw().data(),
-                                                              transportVectorsAlongHalfedge.raw().data());
+  assembleVertexConnectionLaplacian(view, edgeCotanWeights.raw().data(), transportVectorsAlongHalfedge.raw().data(),
+                                    vertexConnectionLaplacian);
 }
 
 void IntrinsicGeometryInterface::computeFaceGalerkinMassMatrix() {
   MeshView view = operatorView(mesh, "faceGalerkinMassMatrix");
   faceAreasQ.ensureHave();
-  faceGalerkinMassMatrix = diagonalMatrix(faceAreas.raw().data(), view.nFaces);
+  diagonalMatrix(faceAreas.raw().data(), view.nFaces, faceGalerkinMassMatrix);
 }
 
 void IntrinsicGeometryInterface::computeFaceConnectionLaplacian() {
   MeshView view = triangleOperatorView(mesh, "faceConnectionLaplacian");
   transportVectorsAcrossHalfedgeQ.ensureHave();
-  faceConnectionLaplacian = assembleFaceConnectionLaplacian(view, transportVectorsAcrossHalfedge.raw().data());
+  assembleFaceConnectionLaplacian(view, transportVectorsAcrossHalfedge.raw().data(), faceConnectionLaplacian);
 }
 
 void IntrinsicGeometryInterface::computeCrouzeixRaviartLaplacian() {
   MeshView view = triangleOperatorView(mesh, "crouzeixRaviartLaplacian");
   halfedgeCotanWeightsQ.ensureHave();
-  crouzeixRaviartLaplacian = assembleCrouzeixRaviartLaplacian(view, halfedgeCotanWeights.raw().data());
+  assembleCrouzeixRaviartLaplacian(view, halfedgeCotanWeights.raw().data(), crouzeixRaviartLaplacian);
 }
 
 void IntrinsicGeometryInterface::computeCrouzeixRaviartMassMatrix() {
   MeshView view = operatorView(mesh, "crouzeixRaviartMassMatrix");
   faceAreasQ.ensureHave();
-  crouzeixRaviartMassMatrix = assembleCrouzeixRaviartMassMatrix(view, faceAreas.raw().data());
+  assembleCrouzeixRaviartMassMatrix(view, faceAreas.raw().data(), crouzeixRaviartMassMatrix);
 }
 
 void IntrinsicGeometryInterface::computeCrouzeixRaviartConnectionLaplacian() {
@@ -88,8 +88,8 @@ void IntrinsicGeometryInterface::computeCrouzeixRaviartConnectionLaplacian() {
   halfedgeCotanWeightsQ.ensureHave();
   edgeLengthsQ.ensureHave();
   faceAreasQ.ensureHave();
-  crouzeixRaviartConnectionLaplacian = assembleCrouzeixRaviartConnectionLaplacian(
-      view, halfedgeCotanWeights.raw().data(), edgeLengths.raw().data(), faceAreas.raw().data());
+  assembleCrouzeixRaviartConnectionLaplacian(view, halfedgeCotanWeights.raw().data(), edgeLengths.raw().data(),
+                                             faceAreas.raw().data(), crouzeixRaviartConnectionLaplacian);
 }
 
 // ⋆0 = diag(A*_v), ⋆1 = diag(w_e), ⋆2 = diag(1/A_f), each inverse the reciprocal diagonal
@@ -99,14 +99,14 @@ void IntrinsicGeometryInterface::computeDECOperators() {
   vertexDualAreasQ.ensureHave();
   edgeCotanWeightsQ.ensureHave();
   faceAreasQ.ensureHave();
-  hodge0 = diagonalMatrix(vertexDualAreas.raw().data(), view.nVertices);
-  hodge0Inverse = reciprocalDiagonalMatrix(vertexDualAreas.raw().data(), view.nVertices);
-  hodge1 = diagonalMatrix(edgeCotanWeights.raw().data(), view.nEdges);
-  hodge1Inverse = reciprocalDiagonalMatrix(edgeCotanWeights.raw().data(), view.nEdges);
-  hodge2 = reciprocalDiagonalMatrix(faceAreas.raw().data(), view.nFaces);
-  hodge2Inverse = reciprocalDiagonalMatrix(hodge2.valuePtr(), view.nFaces);
-  d0 = assembleD0(view);
-  d1 = assembleD1(view);
+  diagonalMatrix(vertexDualAreas.raw().data(), view.nVertices, hodge0);
+  reciprocalDiagonalMatrix(vertexDualAreas.raw().data(), view.nVertices, hodge0Inverse);
+  diagonalMatrix(edgeCotanWeights.raw().data(), view.nEdges, hodge1);
+  reciprocalDiagonalMatrix(edgeCotanWeights.raw().data(), view.nEdges, hodge1Inverse);
+  reciprocalDiagonalMatrix(faceAreas.raw().data(), view.nFaces, hodge2);
+  reciprocalDiagonalMatrix(hodge2.valuePtr(), view.nFaces, hodge2Inverse);
+  assembleD0(view, d0);
+  assembleD1(view, d1);
 }
 
 } // namespace surface

@@ -52,14 +52,5 @@ Eigen::Triplet<Scalar>* writeBlock(Eigen::Triplet<Scalar>* out, const std::vecto
   return out;
 }
 
-// n×n with the given diagonal, every diagonal entry stored (zeros included).
-inline Eigen::SparseMatrix<double> diagonalMatrix(const Eigen::VectorXd& diagonal) {
-  Eigen::SparseMatrix<double> matrix(diagonal.size(), diagonal.size());
-  matrix.reserve(Eigen::VectorXi::Ones(diagonal.size()));
-  for (Eigen::Index i = 0; i < diagonal.size(); i++) matrix.insert(i, i) = diagonal[i];
-  matrix.makeCompressed();
-  return matrix;
-}
-
 } // namespace surface
 } // namespace geometrycentral

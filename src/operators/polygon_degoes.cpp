@@ -5,6 +5,8 @@
 #include "geometrycentral/surface/polygon_mesh_helpers.h"
 #include "operators/polygon_assembly.h"
 
+#include <Eigen/Geometry>
+
 namespace geometrycentral {
 namespace surface {
 

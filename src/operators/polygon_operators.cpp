@@ -6,7 +6,7 @@
 #include "geometrycentral/surface/embedded_geometry_interface.h"
 
 #include "geometry/mesh_view.h"
-#include "operators/polygon_assembly.h"
+#include "operators/diagonal_matrices.h"
 #include "operators/polygon_dec.h"
 #include "operators/polygon_degoes.h"
 #include "operators/polygon_virtual_refinement.h"
@@ -68,7 +68,8 @@ void EmbeddedGeometryInterface::computePolygonDivergenceMatrix() {
 
 void EmbeddedGeometryInterface::computePolygonVertexLumpedMassMatrix() {
   faceAreasQ.ensureHave();
-  polygonVertexLumpedMassMatrix = diagonalMatrix(polygonLumpedVertexAreas(MeshView(mesh), faceAreas.raw().data()));
+  const Eigen::VectorXd vertexAreas = polygonLumpedVertexAreas(MeshView(mesh), faceAreas.raw().data());
+  polygonVertexLumpedMassMatrix = diagonalMatrix(vertexAreas.data(), vertexAreas.size());
 }
 
 void EmbeddedGeometryInterface::computePolygonVertexNormals() {
@@ -102,15 +103,14 @@ void EmbeddedGeometryInterface::computePolygonDECOperators() {
   polygonD1 = assemblePolygonD1(m);
 
   const Eigen::VectorXd vertexAreas = polygonLumpedVertexAreas(m, faceAreas.raw().data());
-  polygonHodge0 = diagonalMatrix(vertexAreas);
-  polygonHodge0Inverse = diagonalMatrix(vertexAreas.cwiseInverse());
+  polygonHodge0 = diagonalMatrix(vertexAreas.data(), m.nVertices);
+  polygonHodge0Inverse = reciprocalDiagonalMatrix(vertexAreas.data(), m.nVertices);
 
   polygonHodge1 = assemblePolygonInnerProduct(m, vertexPositions.raw().data(), faceNormals.raw().data(),
                                               faceAreas.raw().data(), polygonLambda);
 
-  const Eigen::VectorXd areas = faceAreas.raw().head(m.nFaces);
-  polygonHodge2 = diagonalMatrix(areas.cwiseInverse());
-  polygonHodge2Inverse = diagonalMatrix(areas);
+  polygonHodge2 = reciprocalDiagonalMatrix(faceAreas.raw().data(), m.nFaces);
+  polygonHodge2Inverse = diagonalMatrix(faceAreas.raw().data(), m.nFaces);
 }
 
 } // namespace surface

@@ -5,6 +5,8 @@
 #include "geometrycentral/surface/polygon_mesh_helpers.h"
 #include "operators/polygon_assembly.h"
 
+#include <Eigen/Geometry>
+#include <Eigen/QR>
 #include <Eigen/SVD>
 
 namespace geometrycentral {
@@ -12,10 +14,11 @@ namespace surface {
 
 namespace {
 
-// Least-norm least-squares solution of M z = rhs; singular values below 1e-12 × the largest count
-// as zero (a polygon that is planar up to rounding is treated as exactly planar).
-Eigen::VectorXd leastNormSolution(const Eigen::MatrixXd& M, const Eigen::VectorXd& rhs) {
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd(M, Eigen::ComputeThinU | Eigen::ComputeThinV);
+// Least-norm least-squares solution of M y = rhs for a 3×3 M; singular values below 1e-12 × the
+// largest count as zero, so a polygon that is planar (or collinear) up to rounding is treated as
+// exactly planar (collinear).
+Eigen::Vector3d leastNormSolution(const Eigen::Matrix3d& M, const Eigen::Vector3d& rhs) {
+  Eigen::JacobiSVD<Eigen::Matrix3d> svd(M, Eigen::ComputeFullU | Eigen::ComputeFullV);
   svd.setThreshold(1e-12);
   return svd.solve(rhs);
 }
@@ -49,10 +52,17 @@ Eigen::MatrixXd prolongate(const Eigen::MatrixXd& fan, const Eigen::VectorXd& w)
 // ¼ Σ_i |d_i × (y − q_i)|² with d_i = q_{i+1} − q_i, whose minimisers solve the 3×3 normal equations
 // Σ_i (|d_i|² I − d_i d_iᵀ)(y − q_i) = 0. Affine weights w = 1/d + z express x when Qᵀ z = y (Q has
 // rows q_i); the least-norm such z is orthogonal to 1 (so Σ w_i = 1) and gives the least-norm w.
+// For a triangle the three fan area vectors ½ d_i × (x − q_i) always sum to the triangle's area
+// vector, so their squared norms sum to a minimum when they are equal: at the centroid, whose
+// barycentric coordinates are 1/3 each (a collinear triangle gets the same from the least-norm
+// solution below), so triangles skip the solves.
 Eigen::VectorXd simplePolygonVirtualVertex(const Eigen::MatrixXd& poly) {
   const Eigen::Index d = poly.rows();
-  const Eigen::RowVector3d centroid = poly.colwise().mean();
-  const Eigen::MatrixXd Q = poly.rowwise() - centroid;
+  if (d == 3) return Eigen::VectorXd::Constant(3, 1. / 3.);
+  // Centre through corner 0, so that the rows of Q sum to zero to full relative precision even far
+  // from the origin (a column of Q along 1 would leak into z and break Σ w = 1).
+  const Eigen::MatrixXd relative = poly.rowwise() - poly.row(0);
+  const Eigen::MatrixXd Q = relative.rowwise() - relative.colwise().mean();
 
   Eigen::Matrix3d normalMatrix = Eigen::Matrix3d::Zero();
   Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
@@ -62,9 +72,14 @@ Eigen::VectorXd simplePolygonVirtualVertex(const Eigen::MatrixXd& poly) {
     normalMatrix += C;
     rhs += C * Q.row(i).transpose();
   }
-  Eigen::VectorXd y = leastNormSolution(normalMatrix, rhs);
-  Eigen::VectorXd z = leastNormSolution(Q.transpose(), y);
-  return Eigen::VectorXd::Constant(d, 1. / double(d)) + z;
+  const Eigen::Vector3d y = leastNormSolution(normalMatrix, rhs);
+  // Q = H [R; 0] (Householder QR, R 3×3), so Qᵀ z = Rᵀ r with r = the first three entries of Hᵀ z:
+  // the least-norm z is H [r; 0] with r the least-norm solution of Rᵀ r = y.
+  Eigen::HouseholderQR<Eigen::MatrixXd> qr(Q);
+  const Eigen::Matrix3d R = qr.matrixQR().topRows<3>().triangularView<Eigen::Upper>();
+  Eigen::VectorXd r = Eigen::VectorXd::Zero(d);
+  r.head<3>() = leastNormSolution(R.transpose(), y);
+  return Eigen::VectorXd::Constant(d, 1. / double(d)) + qr.householderQ() * r;
 }
 
 Eigen::MatrixXd virtualRefinementStiffness(const Eigen::MatrixXd& X, const Eigen::VectorXd& w) {

@@ -5,51 +5,52 @@
 #include "operators/coupling_pattern.h"
 #include "operators/edge_walks.h"
 
+#include <utility>
 #include <vector>
 
 namespace geometrycentral {
 namespace surface {
 
 namespace {
-// One coupling per edge, between the tail and the tip of e.halfedge() (side 0 = tail).
-CouplingPattern vertexEdgePattern(const MeshView& m) {
-  std::vector<size_t> ends(2 * m.nEdges);
-#pragma omp parallel for schedule(static)
-  for (size_t e = 0; e < m.nEdges; e++) {
+// A V×V matrix with one coupling per edge, between the tail (side 0) and the tip of e.halfedge().
+template <typename T, typename ContributionF>
+void assembleOnEdges(const MeshView& m, ContributionF contribution, Eigen::SparseMatrix<T>& matrix) {
+  auto ends = [&](size_t e) {
     size_t h = m.edgeHalfedge(e);
-    ends[2 * e] = m.tail(h);
-    ends[2 * e + 1] = m.tip(h);
-  }
-  return CouplingPattern(m.nVertices, ends);
+    return std::make_pair(m.tail(h), m.tip(h));
+  };
+  assembleCoupledMatrix<T>(m.nVertices, m.nEdges, ends, contribution, matrix);
 }
 } // namespace
 
-Eigen::SparseMatrix<double> assembleCotanLaplacian(const MeshView& m, const double* edgeCotanWeights) {
-  return vertexEdgePattern(m).assemble<double>([&](size_t e, int) {
+void assembleCotanLaplacian(const MeshView& m, const double* edgeCotanWeights, Eigen::SparseMatrix<double>& L) {
+  auto contribution = [&](size_t e, int) {
     double w = edgeCotanWeights[e];
     return CouplingContribution<double>{w, -w};
-  });
+  };
+  assembleOnEdges<double>(m, contribution, L);
 }
 
-Eigen::SparseMatrix<double> assembleVertexGalerkinMassMatrix(const MeshView& m, const double* faceAreas) {
+void assembleVertexGalerkinMassMatrix(const MeshView& m, const double* faceAreas, Eigen::SparseMatrix<double>& M) {
   std::vector<double> edgeAreas = edgeFaceAreaSums(m, faceAreas);
-  return vertexEdgePattern(m).assemble<double>([&](size_t e, int) {
+  auto contribution = [&](size_t e, int) {
     double mass = edgeAreas[e] / 12.;
     return CouplingContribution<double>{mass, mass};
-  });
+  };
+  assembleOnEdges<double>(m, contribution, M);
 }
 
-Eigen::SparseMatrix<std::complex<double>> assembleVertexConnectionLaplacian(const MeshView& m,
-                                                                          const double* edgeCotanWeights,
-                                                                          const Vector2* transportAlong) {
+void assembleVertexConnectionLaplacian(const MeshView& m, const double* edgeCotanWeights, const Vector2* transportAlong,
+                                       Eigen::SparseMatrix<std::complex<double>>& L) {
   using Complex = std::complex<double>;
-  return vertexEdgePattern(m).assemble<Complex>([&](size_t e, int side) {
+  auto contribution = [&](size_t e, int side) {
     double w = edgeCotanWeights[e];
     Vector2 r = transportAlong[m.edgeHalfedge(e)];
     // side 0: column tail, row tip, entry −w·r_{tail→tip}; side 1: the conjugate.
     Complex tailToTip(r.x, r.y);
     return CouplingContribution<Complex>{Complex(w), -w * (side == 0 ? tailToTip : std::conj(tailToTip))};
-  });
+  };
+  assembleOnEdges<Complex>(m, contribution, L);
 }
 
 } // namespace surface

@@ -70,7 +70,7 @@ template <typename T>
 struct BlockDecompositionResult {
   Vector<size_t> origIndsA; // original index of each A element, increasing
   Vector<size_t> origIndsB;
-  Vector<size_t> newInds;   // position of each original index within its own set
+  Vector<size_t> newInds; // position of each original index within its own set
   Vector<bool> isA;
 
   SparseMatrix<T> AA, AB, BA, BB; // BA and BB are 0×0 unless requested
@@ -81,8 +81,7 @@ BlockDecompositionResult<T> blockDecomposeSquare(const SparseMatrix<T>& m, const
                                                  bool buildBuildBside = true);
 // Splits a vector into its A and B parts, and joins them back.
 template <typename T>
-void decomposeVector(BlockDecompositionResult<T>& decomp, const Vector<T>& vec, Vector<T>& vecAOut,
-                     Vector<T>& vecBOut);
+void decomposeVector(BlockDecompositionResult<T>& decomp, const Vector<T>& vec, Vector<T>& vecAOut, Vector<T>& vecBOut);
 template <typename T>
 Vector<T> reassembleVector(BlockDecompositionResult<T>& decomp, const Vector<T>& vecA, const Vector<T>& vecB);
 

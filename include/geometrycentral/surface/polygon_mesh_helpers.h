@@ -15,7 +15,7 @@ namespace surface {
 
 // Affine weights w (Σ w_i = 1) of Bunge et al.'s virtual vertex x = Σ w_i p_i of the polygon with
 // rows p_i: x minimises Σ_i area(p_i, p_{i+1}, x)²; among the weights that express it, the ones of
-// least Euclidean norm (they are not unique for planar polygons of degree ≥ 4).
+// least Euclidean norm (they are not unique for planar polygons of degree ≥ 4). poly: d×3, d ≥ 3.
 Eigen::VectorXd simplePolygonVirtualVertex(const Eigen::MatrixXd& poly);
 
 // d×d, row i: ½ at columns i and i+1 (mod d) — values at vertices to values at side midpoints.

@@ -46,8 +46,7 @@ EigenVectorMap_T<T, k, detail::mapStorageOrder(k, Options), Alignment> EigenMap(
   return EigenVectorMap_T<T, k, detail::mapStorageOrder(k, Options), Alignment>(vec, size, k);
 }
 template <typename T, std::size_t k, int Options = Eigen::RowMajor, int Alignment = Eigen::Unaligned>
-ConstEigenVectorMap_T<T, k, detail::mapStorageOrder(k, Options), Alignment> EigenMap(const T* vec,
-                                                                                     std::size_t size) {
+ConstEigenVectorMap_T<T, k, detail::mapStorageOrder(k, Options), Alignment> EigenMap(const T* vec, std::size_t size) {
   return ConstEigenVectorMap_T<T, k, detail::mapStorageOrder(k, Options), Alignment>(vec, size, k);
 }
 
@@ -70,8 +69,8 @@ EigenMap(const MeshData<E, O>& data) {
 template <typename T, std::size_t k, typename E, typename O>
 EigenVectorMap_T<T, 1, Eigen::ColMajor, EigenTraits<E, O>::Alignment> FlattenedEigenMap(MeshData<E, O>& data) {
   detail::checkReinterpretable<T, O, k>();
-  return EigenVectorMap_T<T, 1, Eigen::ColMajor, EigenTraits<E, O>::Alignment>(
-      reinterpret_cast<T*>(data.raw().data()), k * data.size());
+  return EigenVectorMap_T<T, 1, Eigen::ColMajor, EigenTraits<E, O>::Alignment>(reinterpret_cast<T*>(data.raw().data()),
+                                                                               k * data.size());
 }
 template <typename T, std::size_t k, typename E, typename O>
 ConstEigenVectorMap_T<T, 1, Eigen::ColMajor, EigenTraits<E, O>::Alignment>

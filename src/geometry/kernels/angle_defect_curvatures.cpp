@@ -5,8 +5,7 @@
 namespace geometrycentral {
 namespace surface {
 
-void vertexAngleDefects(const MeshView& m, const double* angleSum, const char* vertexIsBoundary,
-                              double* curvature) {
+void vertexAngleDefects(const MeshView& m, const double* angleSum, const char* vertexIsBoundary, double* curvature) {
 #pragma omp parallel for schedule(static)
   for (size_t v = 0; v < m.nVertices; v++) curvature[v] = vertexIsBoundary[v] ? 0. : 2. * PI - angleSum[v];
 }

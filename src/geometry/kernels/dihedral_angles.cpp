@@ -4,7 +4,7 @@ namespace geometrycentral {
 namespace surface {
 
 void dihedralAnglesFromFaceNormals(const MeshView& m, const Vector3* positions, const Vector3* faceNormals,
-                               double* dihedralAngles) {
+                                   double* dihedralAngles) {
 #pragma omp parallel for schedule(static)
   for (size_t e = 0; e < m.nEdges; e++) {
     const size_t partner = dihedralPartnerHalfedge(m, e);

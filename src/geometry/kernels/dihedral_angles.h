@@ -32,7 +32,7 @@ inline double dihedralAngleBetween(const Vector3& n1, const Vector3& n2, const V
 
 // Array indexed by raw edge index.
 void dihedralAnglesFromFaceNormals(const MeshView& m, const Vector3* positions, const Vector3* faceNormals,
-                               double* dihedralAngles);
+                                   double* dihedralAngles);
 
 } // namespace surface
 } // namespace geometrycentral

@@ -22,9 +22,11 @@ inline double edgeLengthAt(const MeshView& m, const Vector3* p, size_t e) {
 // or not) but does not lose digits when the face lies far from the origin.
 inline double faceAreaAt(const MeshView& m, const Vector3* p, size_t f) {
   const size_t h0 = m.fHalfedge[f];
+  const size_t h1 = m.heNext[h0];
   const Vector3 p0 = p[m.tail(h0)];
+  if (m.allTriangles) return 0.5 * norm(cross(p[m.tail(h1)] - p0, p[m.tip(h1)] - p0));
   Vector3 doubleVectorArea = Vector3::zero();
-  for (size_t h = m.heNext[h0]; m.heNext[h] != h0; h = m.heNext[h]) {
+  for (size_t h = h1; m.heNext[h] != h0; h = m.heNext[h]) {
     doubleVectorArea += cross(p[m.tail(h)] - p0, p[m.tip(h)] - p0);
   }
   return 0.5 * norm(doubleVectorArea);

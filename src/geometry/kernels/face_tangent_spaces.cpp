@@ -1,13 +1,10 @@
 #include "geometry/kernels/face_tangent_spaces.h"
 
-#include <algorithm>
-#include <cmath>
-
 namespace geometrycentral {
 namespace surface {
 
 void halfedgeVectorsInFaceFromLengths(const MeshView& m, const double* edgeLength, const double* faceArea,
-                           Vector2* halfedgeVector) {
+                                      Vector2* halfedgeVector) {
 #pragma omp parallel for schedule(static)
   for (size_t f = 0; f < m.nFaces; f++) {
     size_t hAB = m.fHalfedge[f];
@@ -18,8 +15,7 @@ void halfedgeVectorsInFaceFromLengths(const MeshView& m, const double* edgeLengt
     double lCA = edgeLength[m.edge(hCA)];
 
     double height = 2. * faceArea[f] / lAB;
-    double width = std::sqrt(std::max(0., lCA * lCA - height * height));
-    if (lBC * lBC > lAB * lAB + lCA * lCA) width = -width;
+    double width = (lAB * lAB + lCA * lCA - lBC * lBC) / (2. * lAB);
 
     Vector2 pB{lAB, 0.};
     Vector2 pC{width, height};

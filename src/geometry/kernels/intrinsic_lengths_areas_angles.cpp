@@ -8,7 +8,7 @@ namespace surface {
 namespace {
 
 // ½ cot of the angle opposite interior halfedge h = (i → j) in its triangle (i, j, k).
-inline double halfedgeCotan(const MeshView& m, const double* edgeLength, const double* faceArea, size_t h) {
+inline double halfCotanAt(const MeshView& m, const double* edgeLength, const double* faceArea, size_t h) {
   size_t hjk = m.heNext[h];
   size_t hki = m.heNext[hjk];
   return halfCotanFromLengths(edgeLength[m.edge(h)], edgeLength[m.edge(hjk)], edgeLength[m.edge(hki)],
@@ -35,8 +35,8 @@ void cornerAnglesFromLengths(const MeshView& m, const double* edgeLength, double
     if (!m.isInterior(h)) continue;
     size_t hOpposite = m.heNext[h];
     size_t hBefore = m.heNext[hOpposite];
-    cornerAngle[h] = triangleAngleFromLengths(edgeLength[m.edge(h)], edgeLength[m.edge(hBefore)],
-                                              edgeLength[m.edge(hOpposite)]);
+    cornerAngle[h] =
+        triangleAngleFromLengths(edgeLength[m.edge(h)], edgeLength[m.edge(hBefore)], edgeLength[m.edge(hOpposite)]);
   }
 }
 
@@ -44,7 +44,7 @@ void halfedgeCotanWeightsFromLengths(const MeshView& m, const double* edgeLength
                                      double* halfedgeCotan) {
 #pragma omp parallel for schedule(static)
   for (size_t h = 0; h < m.nHalfedges; h++) {
-    halfedgeCotan[h] = m.isInterior(h) ? halfedgeCotan(m, edgeLength, faceArea, h) : 0.;
+    halfedgeCotan[h] = m.isInterior(h) ? halfCotanAt(m, edgeLength, faceArea, h) : 0.;
   }
 }
 
@@ -56,7 +56,7 @@ void edgeCotanWeightsFromLengths(const MeshView& m, const double* edgeLength, co
     double sum = 0.;
     size_t h = first;
     do {
-      if (m.isInterior(h)) sum += halfedgeCotan(m, edgeLength, faceArea, h);
+      if (m.isInterior(h)) sum += halfCotanAt(m, edgeLength, faceArea, h);
       h = m.twin(h);
     } while (h != first);
     edgeCotan[e] = sum;

@@ -4,7 +4,7 @@ namespace geometrycentral {
 namespace surface {
 
 void meanCurvaturesFromDihedralAngles(const MeshView& m, const OutgoingHalfedges& outgoing, const double* edgeLengths,
-                                 const double* dihedralAngles, double* meanCurvatures) {
+                                      const double* dihedralAngles, double* meanCurvatures) {
 #pragma omp parallel for schedule(static)
   for (size_t v = 0; v < m.nVertices; v++) {
     double sum = 0.;
@@ -17,7 +17,8 @@ void meanCurvaturesFromDihedralAngles(const MeshView& m, const OutgoingHalfedges
 }
 
 void principalCurvaturesFromMeanAndGaussian(size_t nVertices, PrincipalCurvature which, const double* meanCurvatures,
-                                      const double* gaussianCurvatures, const double* dualAreas, double* curvatures) {
+                                            const double* gaussianCurvatures, const double* dualAreas,
+                                            double* curvatures) {
 #pragma omp parallel for schedule(static)
   for (size_t v = 0; v < nVertices; v++) {
     curvatures[v] = principalCurvature(which, meanCurvatures[v], gaussianCurvatures[v], dualAreas[v]);

@@ -14,7 +14,7 @@ namespace surface {
 // curvature ½ β_e ℓ_e, and half of it goes to each end. Integrated (units of length); positive
 // on convex shapes. Works on any polygon mesh.
 void meanCurvaturesFromDihedralAngles(const MeshView& m, const OutgoingHalfedges& outgoing, const double* edgeLengths,
-                                 const double* dihedralAngles, double* meanCurvatures);
+                                      const double* dihedralAngles, double* meanCurvatures);
 
 // Pointwise principal curvatures from integrated H_v, K_v and the dual area A*_v:
 // H = H_v/A*, K = K_v/A*, c = √max(0, H² − K); κ_min = H − c, κ_max = H + c. When H² < K (the two
@@ -29,7 +29,8 @@ inline double principalCurvature(PrincipalCurvature which, double integratedMean
 }
 
 void principalCurvaturesFromMeanAndGaussian(size_t nVertices, PrincipalCurvature which, const double* meanCurvatures,
-                                      const double* gaussianCurvatures, const double* dualAreas, double* curvatures);
+                                            const double* gaussianCurvatures, const double* dualAreas,
+                                            double* curvatures);
 
 } // namespace surface
 } // namespace geometrycentral

@@ -4,7 +4,7 @@ namespace geometrycentral {
 namespace surface {
 
 void meanCurvatureNormalsFromCotanWeights(const MeshView& m, const IncidentEdges& incident, const Vector3* positions,
-                                           const double* edgeCotanWeights, Vector3* meanCurvatureNormals) {
+                                          const double* edgeCotanWeights, Vector3* meanCurvatureNormals) {
 #pragma omp parallel for schedule(static)
   for (size_t v = 0; v < m.nVertices; v++) {
     const Vector3 pv = positions[v];

@@ -12,7 +12,7 @@ namespace surface {
 // gradient of the surface area with respect to p_v, ≈ H A*_v N_v, pointing outward on convex
 // shapes. Not the same number as vertexMeanCurvatures times a normal.
 void meanCurvatureNormalsFromCotanWeights(const MeshView& m, const IncidentEdges& incident, const Vector3* positions,
-                                           const double* edgeCotanWeights, Vector3* meanCurvatureNormals);
+                                          const double* edgeCotanWeights, Vector3* meanCurvatureNormals);
 
 } // namespace surface
 } // namespace geometrycentral

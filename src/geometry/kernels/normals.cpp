@@ -9,7 +9,7 @@ void faceNormalsFromPositions(const MeshView& m, const Vector3* positions, Vecto
 }
 
 void vertexNormalsFromFaceNormals(const MeshView& m, const OutgoingHalfedges& outgoing, const Vector3* faceNormals,
-                          const double* cornerAngles, Vector3* vertexNormals) {
+                                  const double* cornerAngles, Vector3* vertexNormals) {
 #pragma omp parallel for schedule(static)
   for (size_t v = 0; v < m.nVertices; v++) {
     Vector3 sum = Vector3::zero();

@@ -14,7 +14,7 @@ namespace surface {
 // general. NaN when the sum vanishes (a degenerate face).
 inline Vector3 faceNormalAt(const MeshView& m, const Vector3* p, size_t f) {
   const size_t h0 = m.fHalfedge[f];
-  const bool triangle = m.heNext[m.heNext[m.heNext[h0]]] == h0;
+  const bool triangle = m.allTriangles || m.heNext[m.heNext[m.heNext[h0]]] == h0;
   Vector3 sum = Vector3::zero();
   size_t h = h0;
   do {
@@ -32,7 +32,7 @@ void faceNormalsFromPositions(const MeshView& m, const Vector3* positions, Vecto
 // (degenerate) are left out, so one zero-area face does not spoil its vertices' normals; N_v is
 // NaN only when none of v's faces has a normal.
 void vertexNormalsFromFaceNormals(const MeshView& m, const OutgoingHalfedges& outgoing, const Vector3* faceNormals,
-                          const double* cornerAngles, Vector3* vertexNormals);
+                                  const double* cornerAngles, Vector3* vertexNormals);
 
 } // namespace surface
 } // namespace geometrycentral

@@ -17,8 +17,8 @@ inline void addCreaseTerm(Vector2& sum, const Vector2& z, double length, double 
 } // namespace
 
 void vertexPrincipalDirectionsFromDihedralAngles(const MeshView& m, const OutgoingHalfedges& outgoing,
-                                               const double* edgeLengths, const double* dihedralAngles,
-                                               const Vector2* halfedgeVectorsInVertex, Vector2* directions) {
+                                                 const double* edgeLengths, const double* dihedralAngles,
+                                                 const Vector2* halfedgeVectorsInVertex, Vector2* directions) {
 #pragma omp parallel for schedule(static)
   for (size_t v = 0; v < m.nVertices; v++) {
     Vector2 sum = Vector2::zero();
@@ -31,8 +31,8 @@ void vertexPrincipalDirectionsFromDihedralAngles(const MeshView& m, const Outgoi
 }
 
 void facePrincipalDirectionsFromDihedralAngles(const MeshView& m, const double* edgeLengths,
-                                             const double* dihedralAngles, const Vector2* halfedgeVectorsInFace,
-                                             Vector2* directions) {
+                                               const double* dihedralAngles, const Vector2* halfedgeVectorsInFace,
+                                               Vector2* directions) {
 #pragma omp parallel for schedule(static)
   for (size_t f = 0; f < m.nFaces; f++) {
     Vector2 sum = Vector2::zero();

@@ -16,12 +16,12 @@ namespace surface {
 // Edges with β = 0 add nothing (so zero-length edges do not give 0/0); an undefined z_h (a
 // vertex without a tangent space) makes D undefined.
 void vertexPrincipalDirectionsFromDihedralAngles(const MeshView& m, const OutgoingHalfedges& outgoing,
-                                               const double* edgeLengths, const double* dihedralAngles,
-                                               const Vector2* halfedgeVectorsInVertex, Vector2* directions);
+                                                 const double* edgeLengths, const double* dihedralAngles,
+                                                 const Vector2* halfedgeVectorsInVertex, Vector2* directions);
 // Triangles only.
 void facePrincipalDirectionsFromDihedralAngles(const MeshView& m, const double* edgeLengths,
-                                             const double* dihedralAngles, const Vector2* halfedgeVectorsInFace,
-                                             Vector2* directions);
+                                               const double* dihedralAngles, const Vector2* halfedgeVectorsInFace,
+                                               Vector2* directions);
 
 } // namespace surface
 } // namespace geometrycentral

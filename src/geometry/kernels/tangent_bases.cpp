@@ -4,7 +4,7 @@ namespace geometrycentral {
 namespace surface {
 
 void faceTangentBasesFromPositions(const MeshView& m, const Vector3* positions, const Vector3* faceNormals,
-                             TangentBasis3* bases) {
+                                   TangentBasis3* bases) {
 #pragma omp parallel for schedule(static)
   for (size_t f = 0; f < m.nFaces; f++) {
     const size_t h = m.fHalfedge[f];
@@ -14,12 +14,28 @@ void faceTangentBasesFromPositions(const MeshView& m, const Vector3* positions, 
   }
 }
 
+namespace {
+
+size_t previousHalfedge(const MeshView& m, size_t h) {
+  size_t g = h;
+  while (m.heNext[g] != h) g = m.heNext[g];
+  return g;
+}
+
+// Rotating a vector u ⊥ n by −arg z about n: (x u − y (n × u)) / |z|.
+Vector3 turnBack(const Vector3& u, const Vector3& n, const Vector2& z, double zNorm) {
+  return (z.x / zNorm) * u - (z.y / zNorm) * cross(n, u);
+}
+
+} // namespace
+
 void vertexTangentBasesFromVertexVectors(const MeshView& m, const OutgoingHalfedges& outgoing, const Vector3* positions,
-                               const Vector3* vertexNormals, const Vector2* halfedgeVectorsInVertex,
-                               TangentBasis3* bases) {
+                                         const Vector3* vertexNormals, const Vector2* halfedgeVectorsInVertex,
+                                         const double* cornerScaledAngles, TangentBasis3* bases) {
 #pragma omp parallel for schedule(static)
   for (size_t v = 0; v < m.nVertices; v++) {
     const Vector3 n = vertexNormals[v];
+    const Vector3 pv = positions[v];
     Vector3 sum = Vector3::zero();
     outgoing.forEach(v, [&](size_t h) {
       const Vector2 z = halfedgeVectorsInVertex[h];
@@ -29,9 +45,13 @@ void vertexTangentBasesFromVertexVectors(const MeshView& m, const OutgoingHalfed
       }
       const double r = z.norm();
       if (!(r > 0.)) return;
-      // Rotating a vector u ⊥ n by −φ about n: cos φ · u − sin φ · (n × u).
-      const Vector3 u = (positions[m.tip(h)] - positions[m.tail(h)]).removeComponent(n);
-      sum += (z.x / r) * u - (z.y / r) * cross(n, u);
+      sum += turnBack((positions[m.tip(h)] - pv).removeComponent(n), n, z, r);
+      if (m.implicitTwin) return;
+      const size_t entering = previousHalfedge(m, h);
+      if (m.heSibling[entering] != entering) return;
+      // h's corner ends at a boundary edge pointing into v (general meshes).
+      sum += turnBack((positions[m.tail(entering)] - pv).removeComponent(n), n,
+                      z * Vector2::fromAngle(cornerScaledAngles[h]), r);
     });
     const Vector3 basisX = unit(sum);
     bases[v] = {{basisX, cross(n, basisX)}};

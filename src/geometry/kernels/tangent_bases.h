@@ -17,16 +17,20 @@ using TangentBasis3 = std::array<Vector3, 2>;
 // Face frame (x-axis along f.halfedge(), the convention of halfedgeVectorsInFace): X = the unit
 // projection of f.halfedge()'s vector onto the face plane, Y = n × X. Any polygon.
 void faceTangentBasesFromPositions(const MeshView& m, const Vector3* positions, const Vector3* faceNormals,
-                             TangentBasis3* bases);
+                                   TangentBasis3* bases);
 
 // Vertex frame (polar angle φ_h = arg z_h of halfedgeVectorsInVertex, 0 along v.halfedge()):
-// each outgoing halfedge, projected onto the tangent plane of N_v and turned back by −φ_h about
-// N_v, estimates X; X is the unit average, Y = N × X. So X ≈ the projection of v.halfedge().
-// The turn uses cos φ = x/|z|, sin φ = y/|z| instead of trigonometric calls. Zero-length
-// halfedges add nothing; an undefined z_h (no tangent space at v) makes the basis undefined.
+// each edge at v, projected onto the tangent plane of N_v and turned back by −φ about N_v,
+// estimates X; X is the unit average, Y = N × X. So X ≈ the projection of v.halfedge(). The edges
+// are the outgoing halfedges (on a manifold mesh the exterior one at a boundary vertex included,
+// at φ ≈ π); a general mesh has no halfedge leaving v along the boundary edge that ends at v, so
+// that edge is added with the angle one corner past its neighbour, z·e^{iθ̃}. The same edges with
+// the same angles thus enter on both mesh kinds, and the basis is the manifold one, turned with
+// the frame. The turn uses cos φ = x/|z|, sin φ = y/|z|, without trigonometric calls. Zero-length
+// edges add nothing; an undefined z_h (no tangent space at v) makes the basis undefined.
 void vertexTangentBasesFromVertexVectors(const MeshView& m, const OutgoingHalfedges& outgoing, const Vector3* positions,
-                               const Vector3* vertexNormals, const Vector2* halfedgeVectorsInVertex,
-                               TangentBasis3* bases);
+                                         const Vector3* vertexNormals, const Vector2* halfedgeVectorsInVertex,
+                                         const double* cornerScaledAngles, TangentBasis3* bases);
 
 } // namespace surface
 } // namespace geometrycentral

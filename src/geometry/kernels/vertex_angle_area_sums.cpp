@@ -32,7 +32,7 @@ void vertexAngleSumsFromCornerAngles(const MeshView& m, const double* cornerAngl
 }
 
 void cornerScaledAnglesFromAngleSums(const MeshView& m, const double* cornerAngle, const double* angleSum,
-                        const char* vertexIsBoundary, double* scaledAngle) {
+                                     const char* vertexIsBoundary, double* scaledAngle) {
 #pragma omp parallel for schedule(static)
   for (size_t h = 0; h < m.nHalfedges; h++) {
     if (!m.isInterior(h)) continue;

@@ -18,7 +18,7 @@ void vertexAngleSumsFromCornerAngles(const MeshView& m, const double* cornerAngl
 // scaledAngle[c] = θ_c · 2π/Θ_v at interior vertices and θ_c · π/Θ_v at boundary vertices, so a
 // vertex's scaled angles sum to 2π (π on the boundary). Exterior corner slots are untouched.
 void cornerScaledAnglesFromAngleSums(const MeshView& m, const double* cornerAngle, const double* angleSum,
-                        const char* vertexIsBoundary, double* scaledAngle);
+                                     const char* vertexIsBoundary, double* scaledAngle);
 
 } // namespace surface
 } // namespace geometrycentral

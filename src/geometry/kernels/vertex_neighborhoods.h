@@ -25,8 +25,7 @@ public:
     }
   }
 
-  template <typename Fn>
-  void forEach(size_t v, Fn&& visit) const {
+  template <typename Fn> void forEach(size_t v, Fn&& visit) const {
     if (view.implicitTwin) {
       const size_t first = view.vHalfedge[v];
       size_t h = first;
@@ -58,8 +57,7 @@ public:
   }
 
   // visit(edge, otherVertex)
-  template <typename Fn>
-  void forEach(size_t v, Fn&& visit) const {
+  template <typename Fn> void forEach(size_t v, Fn&& visit) const {
     if (view.implicitTwin) {
       const size_t first = view.vHalfedge[v];
       size_t h = first;

@@ -97,7 +97,7 @@ void writeVertexFrame(const MeshView& m, size_t v, const double* edgeLength, con
 } // namespace
 
 void halfedgeVectorsInVertexFromScaledAngles(const MeshView& m, const double* edgeLength, const double* scaledAngle,
-                             Vector2* halfedgeVector) {
+                                             Vector2* halfedgeVector) {
   // Every vertex of a manifold mesh has a frame; a general mesh's vertices are checked first,
   // which needs each vertex's corner count.
   std::vector<size_t> cornerCount;
@@ -115,8 +115,8 @@ void halfedgeVectorsInVertexFromScaledAngles(const MeshView& m, const double* ed
   }
 }
 
-void transportAlongHalfedgesFromVertexVectors(const MeshView& m, const Vector2* halfedgeVector, const double* scaledAngle,
-                                   Vector2* transport) {
+void transportAlongHalfedgesFromVertexVectors(const MeshView& m, const Vector2* halfedgeVector,
+                                              const double* scaledAngle, Vector2* transport) {
 #pragma omp parallel for schedule(static)
   for (size_t e = 0; e < m.nEdges; e++) {
     size_t a = m.edgeHalfedge(e);

@@ -1,0 +1,61 @@
+# Benchmark suite (configure with -DMESHQ_BUILD_BENCHMARKS=ON). See docs/BENCHMARKS.md.
+#
+# The same sources build twice: meshq_bench against meshq, and, when
+# MESHQ_BENCH_AGAINST_GEOMETRY_CENTRAL names a geometry-central installation prefix (or is ON,
+# searching CMAKE_PREFIX_PATH), gc_bench against geometry-central's static library and headers.
+# Code that exists only in meshq (thread control, the bare-array baselines in bare/) is compiled
+# with MESHQ_BENCH_MESHQ defined. Nothing of geometry-central is part of this repository.
+
+find_package(benchmark REQUIRED)
+find_package(PNG REQUIRED)
+
+set(MESHQ_BENCH_AGAINST_GEOMETRY_CENTRAL "" CACHE STRING
+    "geometry-central install prefix (or ON to search CMAKE_PREFIX_PATH): also build gc_bench and gc_bench_memory")
+
+set(BENCH_MESH_DIRS
+  MESHQ_BENCH_GENERATED_MESH_DIR="${PROJECT_BINARY_DIR}/tmp/bench-meshes"
+  MESHQ_BENCH_SHARED_MESH_DIR="${PROJECT_SOURCE_DIR}/../shared/meshes")
+set(BENCH_COMMON_SOURCES bench_main.cpp bench_cases.cpp bench_meshes.cpp plain_mesh_files.cpp quantity_cases.cpp)
+set(BENCH_MEMORY_SOURCES memory_probe.cpp plain_mesh_files.cpp quantity_cases.cpp)
+file(GLOB BENCH_BARE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bare/*.cpp)
+
+# ---- Against meshq.
+add_executable(meshq_bench ${BENCH_COMMON_SOURCES} ${BENCH_BARE_SOURCES})
+add_executable(meshq_bench_memory ${BENCH_MEMORY_SOURCES})
+foreach(target meshq_bench meshq_bench_memory)
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${target} PRIVATE MESHQ_BENCH_MESHQ ${BENCH_MESH_DIRS})
+  target_link_libraries(${target} PRIVATE meshq)
+endforeach()
+target_link_libraries(meshq_bench PRIVATE benchmark::benchmark)
+
+# ---- Against geometry-central, from the same sources minus the meshq-only ones.
+if(MESHQ_BENCH_AGAINST_GEOMETRY_CENTRAL)
+  set(gc_hints "")
+  if(IS_DIRECTORY "${MESHQ_BENCH_AGAINST_GEOMETRY_CENTRAL}")
+    set(gc_hints HINTS "${MESHQ_BENCH_AGAINST_GEOMETRY_CENTRAL}")
+  endif()
+  find_path(GEOMETRY_CENTRAL_INCLUDE_DIR geometrycentral/surface/surface_mesh.h ${gc_hints} PATH_SUFFIXES include
+            NO_DEFAULT_PATH)
+  find_path(GEOMETRY_CENTRAL_INCLUDE_DIR geometrycentral/surface/surface_mesh.h PATH_SUFFIXES include)
+  find_library(GEOMETRY_CENTRAL_LIBRARY geometry-central ${gc_hints} PATH_SUFFIXES lib NO_DEFAULT_PATH)
+  find_library(GEOMETRY_CENTRAL_LIBRARY geometry-central PATH_SUFFIXES lib)
+  if(NOT GEOMETRY_CENTRAL_INCLUDE_DIR OR NOT GEOMETRY_CENTRAL_LIBRARY)
+    message(FATAL_ERROR "geometry-central not found under '${MESHQ_BENCH_AGAINST_GEOMETRY_CENTRAL}' or CMAKE_PREFIX_PATH")
+  endif()
+  message(STATUS "Benchmarks against geometry-central: ${GEOMETRY_CENTRAL_LIBRARY}")
+  find_package(Threads REQUIRED)
+
+  add_executable(gc_bench ${BENCH_COMMON_SOURCES})
+  add_executable(gc_bench_memory ${BENCH_MEMORY_SOURCES})
+  foreach(target gc_bench gc_bench_memory)
+    target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${GEOMETRY_CENTRAL_INCLUDE_DIR})
+    target_compile_definitions(${target} PRIVATE ${BENCH_MESH_DIRS})
+    target_link_libraries(${target} PRIVATE ${GEOMETRY_CENTRAL_LIBRARY} Eigen3::Eigen Threads::Threads)
+  endforeach()
+  target_link_libraries(gc_bench PRIVATE benchmark::benchmark)
+endif()
+
+# ---- The scaling plot (PNG via libpng), drawn from run_benchmarks.py's CSV.
+add_executable(meshq_bench_plot plot_scaling.cpp)
+target_link_libraries(meshq_bench_plot PRIVATE PNG::PNG)

@@ -1,0 +1,97 @@
+#include "bare/bare_benchmarks.h"
+
+#include "bare/bare_cases.h"
+#include "bare/bare_construction.h"
+#include "bench_meshes.h"
+#include "bench_support.h"
+#include "quantity_cases.h"
+
+#include <memory>
+
+namespace bench {
+namespace {
+
+// The loaded mesh's bare copy.
+const BareMesh& bareMesh(const std::string& meshName) {
+  static std::string cachedName;
+  static std::unique_ptr<BareMesh> cached;
+  if (!cached || cachedName != meshName) {
+    BenchMesh& mesh = benchMesh(meshName);
+    cached = std::make_unique<BareMesh>(makeBareMesh(mesh.mesh(true), mesh.positions(true)));
+    cachedName = meshName;
+  }
+  return *cached;
+}
+
+PlainSoup bareParse(const std::string& path, const std::string& extension) {
+  return extension == ".obj" ? parseObjPlain(path) : readBinaryPlyPlain(path);
+}
+
+void benchBareQuantity(benchmark::State& state, const std::string& meshName, const std::string& caseName) {
+  const BareMesh& mesh = bareMesh(meshName);
+  state.counters["faces"] = mesh.nFaces;
+  BareInputs inputs;
+  computeBareDependencies(mesh, caseName, inputs);
+  BareKernel kernel = bareKernel(caseName);
+  BareValue result;
+  for (auto _ : state) {
+    state.SetIterationTime(secondsOf([&] { result = kernel(mesh, inputs); }));
+  }
+  try {
+    BenchMesh& benchmarkMesh = benchMesh(meshName);
+    VertexPositionGeometry geometry(benchmarkMesh.mesh(true), benchmarkMesh.positions(true));
+    quantityCase(caseName).require(geometry);
+    state.counters["relDiffToMeshq"] = relativeDifferenceToMeshq(caseName, geometry, mesh, result);
+  } catch (const std::exception& e) {
+    state.SetLabel(std::string("meshq: ") + e.what()); // e.g. not implemented yet
+  }
+}
+
+} // namespace
+
+void registerBareBenchmarks(const std::string& meshName) {
+  const std::string suffix = "/" + meshName;
+  addBenchmark("bare-construct/manifold" + suffix, [=](benchmark::State& state) {
+    const PlainSoup& soup = benchMesh(meshName).soup;
+    state.counters["faces"] = static_cast<double>(soup.nFaces());
+    for (auto _ : state) {
+      BareMesh built;
+      state.SetIterationTime(secondsOf([&] { built = bareConstructManifold(soup); }));
+    }
+  });
+  for (std::string extension : {".obj", ".ply"}) {
+    if (!meshFileExists(meshName, extension)) continue;
+    std::string format = extension.substr(1), path = meshPath(meshName, extension);
+    addBenchmark("bare-parse/" + format + suffix, [=](benchmark::State& state) {
+      for (auto _ : state) {
+        PlainSoup soup;
+        state.SetIterationTime(secondsOf([&] { soup = bareParse(path, extension); }));
+        state.counters["faces"] = static_cast<double>(soup.nFaces());
+      }
+    });
+    addBenchmark("bare-read/" + format + "-manifold" + suffix, [=](benchmark::State& state) {
+      for (auto _ : state) {
+        BareMesh built;
+        state.SetIterationTime(secondsOf([&] { built = bareConstructManifold(bareParse(path, extension)); }));
+        state.counters["faces"] = built.nFaces;
+      }
+    });
+    if (format == "ply") {
+      addBenchmark("bare-parse/ply-bytes" + suffix, [=](benchmark::State& state) {
+        for (auto _ : state) {
+          std::string bytes;
+          state.SetIterationTime(secondsOf([&] { bytes = readWholeFile(path); }));
+          state.counters["MB"] = bytes.size() / 1e6;
+        }
+      });
+    }
+  }
+  for (const QuantityCase& quantity : quantityCases()) {
+    if (!bareKernel(quantity.name)) continue;
+    std::string caseName = quantity.name;
+    addBenchmark("bare-quantity/" + caseName + suffix,
+        [=](benchmark::State& state) { benchBareQuantity(state, meshName, caseName); });
+  }
+}
+
+} // namespace bench

@@ -1,0 +1,180 @@
+#!/usr/bin/env python3
+"""Turns run_benchmarks.py results into the Markdown tables of docs/BENCHMARKS.md.
+
+    report.py DIR [--allocator default] [--target-mesh spot_4] [--plot OUT.png --plotter BIN]
+
+Prints, for the target mesh: every case with the medians of meshq (1 and 2 threads), the
+bare-array baseline and geometry-central, their ratios and the issue-8 targets (✓/✗); the peak
+memory; the scaling with mesh size of a few cases (and a CSV + PNG plot of it); and, when both
+allocator settings were measured, the two side by side.
+"""
+import argparse
+import glob
+import json
+import os
+import re
+import subprocess
+from collections import defaultdict
+
+OPERATORS = {"cotanLaplacian", "vertexLumpedMassMatrix", "vertexGalerkinMassMatrix", "vertexConnectionLaplacian",
+             "faceGalerkinMassMatrix", "faceConnectionLaplacian", "crouzeixRaviartLaplacian",
+             "crouzeixRaviartMassMatrix", "crouzeixRaviartConnectionLaplacian", "DECOperators",
+             "simplePolygonLaplacian", "simplePolygonVertexGalerkinMassMatrix",
+             "simplePolygonVertexLumpedMassMatrix", "polygonLaplacian", "polygonGradientMatrix",
+             "polygonDivergenceMatrix", "polygonVertexLumpedMassMatrix", "polygonVertexConnectionLaplacian",
+             "polygonDECOperators"}
+SCALING = [("everything/manifold", "require everything"), ("read/obj-manifold", "read OBJ"),
+           ("construct/manifold", "construct manifold"), ("quantity/cotanLaplacian", "cotanLaplacian")]
+
+
+def load(directory):
+    """{(family/case, mesh): {tag: {"ms", "faces", "error", "relDiff"}}}"""
+    results = defaultdict(dict)
+    for path in glob.glob(os.path.join(directory, "*.json")):
+        tag = path.rsplit(".", 2)[-2]
+        with open(path) as fh:
+            try:
+                data = json.load(fh)
+            except json.JSONDecodeError:
+                continue
+        for b in data.get("benchmarks", []):
+            parts = b["run_name"].split("/min_time")[0].split("/")
+            key = ("/".join(parts[:-1]), parts[-1])
+            if b.get("error_occurred"):
+                results[key][tag] = {"error": b.get("error_message", "error")}
+            elif b.get("aggregate_name") == "median":
+                results[key][tag] = {"ms": b["real_time"], "faces": b.get("faces"), "relDiff": b.get("relDiffToMeshq")}
+    return results
+
+
+def ms(entry):
+    return entry["ms"] if entry and "ms" in entry else None
+
+
+def fmt(x, digits=3):
+    if x is None:
+        return "–"
+    return "%.*g" % (digits, x) if x < 10 ** digits else "%.0f" % x
+
+
+def mark(ok):
+    return "✓" if ok else "✗"
+
+
+def main_table(results, mesh):
+    header = ("| case | meshq 1T ms | meshq 2T ms | bare ms | gc ms | gc / meshq 2T | meshq 1T / bare | "
+              "2T speed-up | targets |")
+    lines = [header, "|" + "---|" * 9]
+    keys = sorted((k for k in results if k[1] == mesh and not k[0].startswith("bare-")),
+                  key=lambda k: (["read", "parse", "construct", "quantity", "everything", "quantity-general"]
+                                 .index(k[0].split("/")[0]) if k[0].split("/")[0] in
+                                 ["read", "parse", "construct", "quantity", "everything", "quantity-general"] else 9, k[0]))
+    for key in keys:
+        name = key[0]
+        family, case = name.split("/", 1)
+        row = results[key]
+        bare = results.get(("bare-" + name, mesh), {}).get("meshq-1t")
+        if family == "read":
+            bare = bare or results.get(("bare-read/" + case.split("-")[0] + "-manifold", mesh), {}).get("meshq-1t")
+        m1, m2, b, g = ms(row.get("meshq-1t")), ms(row.get("meshq-2t")), ms(bare), ms(row.get("gc"))
+        fast = m2 if m2 is not None else m1
+        versus_gc = g / fast if g and fast else None
+        versus_bare = m1 / b if m1 and b else None
+        speedup = m1 / m2 if m1 and m2 else None
+        targets = []
+        gc_target = {"read": 10, "construct": 5, "everything": 5}.get(family)
+        if family in ("quantity", "quantity-general"):
+            gc_target = 3 if case in OPERATORS else 2
+        if family != "quantity-general":
+            if gc_target and versus_gc is not None:
+                targets.append("gc ≥%d× %s" % (gc_target, mark(versus_gc >= gc_target)))
+            if family in ("quantity", "parse") and versus_bare is not None:
+                targets.append("bare ≤1.5× %s" % mark(versus_bare <= 1.5))
+            if m1 is not None and m1 > 10 and speedup is not None:
+                targets.append("2T ≥1.7× %s" % mark(speedup >= 1.7))
+        errors = [t + ": " + e["error"][:60] for t, e in row.items() if "error" in e]
+        if errors:
+            targets.append("; ".join(errors))
+        lines.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+            name, fmt(m1), fmt(m2), fmt(b), fmt(g), fmt(versus_gc), fmt(versus_bare), fmt(speedup),
+            ", ".join(targets)))
+    extras = [k for k in results if k[1] == mesh and k[0] in ("bare-parse/ply-bytes",)]
+    for key in extras:
+        lines.append("| %s (file read alone) | | | %s | | | | | |" % (key[0], fmt(ms(results[key].get("meshq-1t")))))
+    return "\n".join(lines)
+
+
+def memory_table(directory):
+    path = os.path.join(directory, "memory.jsonl")
+    if not os.path.exists(path):
+        return ""
+    records = defaultdict(dict)
+    with open(path) as fh:
+        for line in fh:
+            r = json.loads(line)
+            records[(r["mesh_name"], r["step"])]["gc" if r["probe"].startswith("gc") else "meshq"] = r
+    lines = ["| mesh | step | meshq peak MB | meshq added MB | gc peak MB | gc added MB | meshq / gc (added) | target ≤ 0.5 |",
+             "|" + "---|" * 8]
+    for (mesh, step), pair in sorted(records.items()):
+        q, g = pair.get("meshq", {}), pair.get("gc", {})
+        ratio = q["added_peak_mb"] / g["added_peak_mb"] if "added_peak_mb" in q and "added_peak_mb" in g else None
+        lines.append("| %s | %s | %s | %s | %s | %s | %s | %s |" % (
+            mesh, step, fmt(q.get("peak_mb"), 4), fmt(q.get("added_peak_mb"), 4), fmt(g.get("peak_mb"), 4),
+            fmt(g.get("added_peak_mb"), 4), fmt(ratio, 2), mark(ratio <= 0.5) if ratio is not None else
+            (q.get("error") or g.get("error") or "")))
+    return "\n".join(lines)
+
+
+def scaling(results, csv_path):
+    meshes = sorted({m for (_, m) in results if re.match(r"spot_\d$", m)})
+    lines = ["| case | impl | " + " | ".join("%s (%s faces)" % (m, fmt(faces_of(results, m), 3)) for m in meshes) + " |",
+             "|" + "---|" * (2 + len(meshes))]
+    rows = []
+    for name, label in SCALING:
+        for tag, impl in [("meshq-1t", "meshq 1T"), ("meshq-2t", "meshq 2T"), ("gc", "geometry-central")]:
+            values = [ms(results.get((name, m), {}).get(tag)) for m in meshes]
+            if not any(values):
+                continue
+            lines.append("| %s | %s | " % (label, impl) + " | ".join(fmt(v) for v in values) + " |")
+            for m, v in zip(meshes, values):
+                if v:
+                    rows.append("%s %s,%d,%g" % (label, impl, faces_of(results, m), v))
+    with open(csv_path, "w") as fh:
+        fh.write("series,faces,ms\n" + "\n".join(rows) + "\n")
+    return "\n".join(lines)
+
+
+def faces_of(results, mesh):
+    for (name, m), row in results.items():
+        if m == mesh:
+            for entry in row.values():
+                if entry.get("faces"):
+                    return int(entry["faces"])
+    return 0
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("dir")
+    parser.add_argument("--allocator", default="default")
+    parser.add_argument("--target-mesh", default="spot_4")
+    parser.add_argument("--plot")
+    parser.add_argument("--plotter", default="build-bench/bench/meshq_bench_plot")
+    args = parser.parse_args()
+    directory = os.path.join(args.dir, args.allocator)
+    results = load(directory)
+    print("## %s, allocator: %s\n" % (args.target_mesh, args.allocator))
+    print(main_table(results, args.target_mesh) + "\n")
+    memory = memory_table(directory)
+    if memory:
+        print("## Peak memory\n\n" + memory + "\n")
+    csv_path = os.path.join(directory, "scaling.csv")
+    table = scaling(results, csv_path)
+    print("## Scaling (median ms)\n\n" + table + "\n")
+    if args.plot:
+        subprocess.run([args.plotter, csv_path, args.plot, "meshq vs geometry-central: time per call against mesh size"],
+                       check=True)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,149 @@
+// meshq: report, compute, export and picture the surface-geometry quantities of a mesh.
+// Command-line parsing (CLI11) and the single place where failures become one line on stderr and
+// an exit status; the commands themselves live in *_command(s).cpp.
+
+#include "cli_errors.h"
+#include "commands.h"
+#include "text_format.h"
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <iostream>
+#include <new>
+
+namespace meshq {
+namespace cli {
+
+namespace {
+
+void parseSize(const std::string& text, int& width, int& height) {
+  char x = 0, extra = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &width, &x, &height, &extra) != 3 || (x != 'x' && x != 'X') ||
+      width < 16 || height < 16 || width > 8192 || height > 8192) {
+    throw UsageError("--size " + text + ": expected WIDTHxHEIGHT with 16 to 8192 pixels each, e.g. 800x600");
+  }
+}
+
+const char* const kFooter = "Run `meshq <command> --help` for a command's options; docs/CLI.md has the details.";
+
+int runCommandLine(int argc, char** argv) {
+  CLI::App app{"meshq " MESHQ_VERSION ": surface geometry quantities of a mesh (geometry-central API).\n"
+               "Without a command, prints the surface report for a built-in torus with known exact values.",
+               "meshq"};
+  app.set_version_flag("--version", "meshq " MESHQ_VERSION);
+  app.fallthrough(); // --quiet is accepted after the command too
+  app.require_subcommand(0, 1);
+  app.footer(kFooter);
+  bool quiet = false;
+  app.add_flag("--quiet", quiet, "no progress lines and no status messages (errors are still printed)");
+  TorusParameters torus;
+  app.add_option("--resolution", torus.tubeSegments, "built-in torus: segments around the tube (2x around the axis)")
+      ->check(CLI::Range(3, 2048))
+      ->capture_default_str();
+
+  std::string meshPath;
+  bool manifold = false;
+  auto addMeshArguments = [&](CLI::App* command) {
+    command->add_option("mesh", meshPath, "mesh file: .obj, .ply, .off or .stl")->required();
+    command->add_flag("--manifold", manifold,
+                      "read as a ManifoldSurfaceMesh (fails on non-manifold or non-orientable input)");
+  };
+
+  CLI::App* info = app.add_subcommand("info", "surface report for a mesh file: counts, topology, area, "
+                                              "Gauss-Bonnet, curvature ranges, timings");
+  addMeshArguments(info);
+
+  CLI::App* list = app.add_subcommand("list", "every quantity with its element, value type and definition");
+
+  ComputeOptions compute;
+  CLI::App* computeCommand = app.add_subcommand(
+      "compute", "compute quantities and write them; the output's extension picks the format:\n"
+                 "  .ply  mesh + per-vertex/per-face quantities   .csv  one row per element\n"
+                 "  .npy  one quantity as a NumPy array          .json summary statistics\n"
+                 "  .mtx  one sparse operator (Matrix Market)");
+  addMeshArguments(computeCommand);
+  computeCommand->add_option("-q,--quantity", compute.quantities, "quantity names, comma-separated (see meshq list)")
+      ->required()
+      ->delimiter(',');
+  computeCommand->add_option("-o,--output", compute.outputPath, "output file (.ply, .csv, .npy, .json, .mtx)")
+      ->required();
+  computeCommand->add_flag("--ascii", compute.plyAscii, "write .ply as ascii instead of binary little-endian");
+
+  RenderOptions render;
+  std::string size = "800x600", edges = "auto";
+  CLI::App* renderCommand =
+      app.add_subcommand("render", "PNG picture of the mesh coloured by a per-vertex or per-face quantity");
+  addMeshArguments(renderCommand);
+  renderCommand->add_option("-q,--quantity", render.quantity, "a per-vertex or per-face scalar quantity")->required();
+  renderCommand->add_option("-o,--output", render.outputPath, "output picture (.png)")->required();
+  renderCommand->add_option("--size", size, "picture size WIDTHxHEIGHT")->capture_default_str();
+  std::vector<double> view = {render.view.azimuthDegrees, render.view.elevationDegrees};
+  renderCommand->add_option("--view", view, "camera azimuth,elevation in degrees (azimuth 0 looks from the front)")
+      ->delimiter(',')
+      ->expected(2)
+      ->capture_default_str();
+  std::string up = "y";
+  renderCommand->add_option("--up", up, "the axis that points up in the picture")
+      ->check(CLI::IsMember({"x", "y", "z"}))
+      ->capture_default_str();
+  renderCommand->add_option("--edges", edges, "draw the mesh edges: auto (when faces are large enough), on, off")
+      ->check(CLI::IsMember({"auto", "on", "off"}))
+      ->capture_default_str();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e); // --help, --version
+    std::string help = "meshq --help";
+    for (const CLI::App* command : app.get_subcommands()) help = "meshq " + command->get_name() + " --help";
+    throw UsageError(singleLine(e.what()) + " (see " + help + ")");
+  }
+
+  if (*info) return runInfo(meshPath, manifold, quiet);
+  if (*list) return runList();
+  if (*computeCommand) {
+    compute.meshPath = meshPath;
+    compute.manifold = manifold;
+    compute.quiet = quiet;
+    return runCompute(compute);
+  }
+  if (*renderCommand) {
+    render.meshPath = meshPath;
+    render.manifold = manifold;
+    render.quiet = quiet;
+    parseSize(size, render.width, render.height);
+    render.edges = edges == "on" ? EdgeMode::On : edges == "off" ? EdgeMode::Off : EdgeMode::Auto;
+    render.view.azimuthDegrees = view[0];
+    render.view.elevationDegrees = view[1];
+    render.view.upAxis = up[0] - 'x';
+    return runRender(render);
+  }
+  return runBuiltinReport(torus, quiet);
+}
+
+int reportFailure(const std::string& message, int status) {
+  std::cout.flush();
+  std::fprintf(stderr, "meshq: error: %s\n", singleLine(message).c_str());
+  return status;
+}
+
+} // namespace
+
+} // namespace cli
+} // namespace meshq
+
+int main(int argc, char** argv) {
+  using namespace meshq::cli;
+  try {
+    return runCommandLine(argc, argv);
+  } catch (const UsageError& e) {
+    return reportFailure(e.what(), exitUsageError);
+  } catch (const std::bad_alloc&) {
+    return reportFailure("out of memory", exitRuntimeError);
+  } catch (const std::exception& e) {
+    return reportFailure(e.what(), exitRuntimeError);
+  } catch (...) {
+    return reportFailure("unexpected failure", exitRuntimeError);
+  }
+}

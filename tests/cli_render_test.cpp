@@ -1,0 +1,246 @@
+// `meshq render`: the PNG is decoded with libpng and checked for its size, real content (the
+// surface fills the view, many distinct colours, a title), the colour bar (present, with the end
+// colours of the map the data calls for), the grey used for NaN, and determinism.
+
+#include "cli_test_helpers.h"
+
+#include <png.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+namespace meshq_cli_test {
+namespace {
+
+struct Picture {
+  int width = 0, height = 0;
+  std::vector<unsigned char> rgb;
+  std::array<int, 3> at(int x, int y) const {
+    const unsigned char* p = &rgb[3 * (size_t(y) * width + x)];
+    return {p[0], p[1], p[2]};
+  }
+};
+
+Picture decodePng(const std::string& path) {
+  png_image image;
+  std::memset(&image, 0, sizeof image);
+  image.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&image, path.c_str())) throw std::runtime_error("not a PNG: " + path);
+  image.format = PNG_FORMAT_RGB;
+  Picture picture;
+  picture.width = int(image.width);
+  picture.height = int(image.height);
+  picture.rgb.resize(PNG_IMAGE_SIZE(image));
+  if (!png_image_finish_read(&image, nullptr, picture.rgb.data(), 0, nullptr)) {
+    throw std::runtime_error("PNG decoding failed: " + path);
+  }
+  return picture;
+}
+
+int distance(std::array<int, 3> a, std::array<int, 3> b) {
+  return std::max({std::abs(a[0] - b[0]), std::abs(a[1] - b[1]), std::abs(a[2] - b[2])});
+}
+
+// The colour bar: the longest vertical run, in the right third of the picture, of saturated
+// pixels changing smoothly from one row to the next.
+struct ColourBar {
+  int x = -1, top = 0, bottom = 0; // bottom exclusive
+};
+ColourBar findColourBar(const Picture& p) {
+  ColourBar best;
+  for (int x = 2 * p.width / 3; x < p.width; x++) {
+    int start = 0;
+    for (int y = 1; y <= p.height; y++) {
+      bool continues = y < p.height && distance(p.at(x, y), p.at(x, y - 1)) <= 12 && distance(p.at(x, y), p.at(0, y)) > 20;
+      if (!continues) {
+        if (y - start > best.bottom - best.top) best = {x, start, y};
+        start = y;
+      }
+    }
+  }
+  return best;
+}
+
+// Pixels that differ from the background (which depends only on the row, and fills column 0).
+struct Coverage {
+  int minX, maxX, minY, maxY;
+  size_t count;
+};
+Coverage surfaceCoverage(const Picture& p, int xEnd, int yBegin) {
+  Coverage c{p.width, -1, p.height, -1, 0};
+  for (int y = yBegin; y < p.height; y++) {
+    for (int x = 0; x < xEnd; x++) {
+      if (distance(p.at(x, y), p.at(0, y)) > 12) {
+        c.count++;
+        c.minX = std::min(c.minX, x);
+        c.maxX = std::max(c.maxX, x);
+        c.minY = std::min(c.minY, y);
+        c.maxY = std::max(c.maxY, y);
+      }
+    }
+  }
+  return c;
+}
+
+size_t distinctColours(const Picture& p) {
+  std::set<int> colours;
+  for (size_t i = 0; i < p.rgb.size(); i += 3) colours.insert(p.rgb[i] << 16 | p.rgb[i + 1] << 8 | p.rgb[i + 2]);
+  return colours.size();
+}
+
+class CliRender : public ::testing::Test {
+protected:
+  CliResult render(const std::string& meshName, const TestMesh& mesh, const std::string& quantity,
+                   const std::string& output, std::vector<std::string> extra = {}) {
+    std::string meshPath = dir.path(meshName);
+    if (!fs::exists(meshPath)) writeObj(meshPath, mesh);
+    std::vector<std::string> args = {"render", meshPath, "--quantity", quantity, "--output", dir.path(output)};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return runCli(args);
+  }
+  TempDir dir;
+};
+
+TEST_F(CliRender, SignedDataUsesTheDivergingMapWithAColourBar) {
+  // Gaussian curvature of a torus: negative inside, positive outside.
+  CliResult r = render("torus.obj", meshq_test::torus(3., 1., 48, 24), "vertexGaussianCurvatures", "k.png",
+                       {"--size", "640x480", "--view", "20,50"});
+  if (r.err.find("not implemented") != std::string::npos) GTEST_SKIP() << r.err;
+  ASSERT_TRUE(succeeded(r));
+  EXPECT_NE(r.out.find("2nd-98th percentiles"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("diverging colour map"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("symmetric about 0"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("wrote " + dir.path("k.png") + " (640 x 480)"), std::string::npos) << r.out;
+
+  Picture p = decodePng(dir.path("k.png"));
+  ASSERT_EQ(p.width, 640);
+  ASSERT_EQ(p.height, 480);
+  EXPECT_GT(distinctColours(p), 500u);
+
+  ColourBar bar = findColourBar(p);
+  ASSERT_GE(bar.x, 0);
+  EXPECT_GT(bar.bottom - bar.top, p.height / 2) << "colour bar too short";
+  // Cool-to-warm: dark red at the top (high), blue at the bottom, light grey in the middle.
+  EXPECT_LE(distance(p.at(bar.x, bar.top), {180, 4, 38}), 12);
+  EXPECT_LE(distance(p.at(bar.x, bar.bottom - 1), {59, 76, 192}), 12);
+  EXPECT_LE(distance(p.at(bar.x, (bar.top + bar.bottom) / 2), {221, 221, 221}), 12);
+
+  // The surface fills the view left of the bar: its bounding box spans most of the width or the
+  // height, without touching the picture's border.
+  Coverage c = surfaceCoverage(p, bar.x - 40, p.height / 10);
+  EXPECT_GT(c.count, size_t(p.width * p.height / 6));
+  EXPECT_GT(c.minX, 0);
+  EXPECT_LT(c.maxY, p.height - 1);
+  EXPECT_TRUE(c.maxX - c.minX > 0.8 * (bar.x - 40) || c.maxY - c.minY > 0.75 * p.height)
+      << c.minX << ".." << c.maxX << " x " << c.minY << ".." << c.maxY;
+  // Red (positive K, outer side) and blue (negative K, inner side) both appear on the surface.
+  size_t reddish = 0, bluish = 0;
+  for (int y = c.minY; y <= c.maxY; y++) {
+    for (int x = c.minX; x <= c.maxX; x++) {
+      std::array<int, 3> q = p.at(x, y);
+      reddish += q[0] > q[2] + 40;
+      bluish += q[2] > q[0] + 40;
+    }
+  }
+  EXPECT_GT(reddish, 1000u);
+  EXPECT_GT(bluish, 1000u);
+  // A title: dark text pixels in the top left corner.
+  size_t dark = 0;
+  for (int y = 0; y < p.height / 12; y++) {
+    for (int x = 0; x < p.width / 3; x++) dark += distance(p.at(x, y), {40, 40, 48}) < 30;
+  }
+  EXPECT_GT(dark, 50u);
+}
+
+TEST_F(CliRender, PositiveDataUsesTheSequentialMap) {
+  CliResult r = render("sphere.obj", meshq_test::icosphere(3), "vertexDualAreas", "a.png", {"--size", "400x300"});
+  if (r.err.find("not implemented") != std::string::npos) GTEST_SKIP() << r.err;
+  ASSERT_TRUE(succeeded(r));
+  EXPECT_NE(r.out.find("sequential colour map"), std::string::npos) << r.out;
+  Picture p = decodePng(dir.path("a.png"));
+  ASSERT_EQ(p.width, 400);
+  ASSERT_EQ(p.height, 300);
+  ColourBar bar = findColourBar(p);
+  ASSERT_GE(bar.x, 0);
+  EXPECT_GT(bar.bottom - bar.top, p.height / 2);
+  // Viridis: yellow at the top, dark purple at the bottom.
+  EXPECT_LE(distance(p.at(bar.x, bar.top), {253, 231, 37}), 12);
+  EXPECT_LE(distance(p.at(bar.x, bar.bottom - 1), {68, 1, 84}), 12);
+  EXPECT_GT(distinctColours(p), 200u);
+}
+
+TEST_F(CliRender, PerFaceConstantFieldIsOneColourAndEdgesCanBeDrawn) {
+  // Every face of the unit cube has area 1: a single-value range, drawn in the map's middle colour.
+  CliResult r = render("cube.obj", meshq_test::cubeQuads(), "faceAreas", "plain.png", {"--edges", "off"});
+  ASSERT_TRUE(succeeded(r));
+  EXPECT_NE(r.out.find("per face, flat"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("[1, 1]"), std::string::npos) << r.out;
+  Picture plain = decodePng(dir.path("plain.png"));
+  EXPECT_EQ(plain.width, 800);
+  EXPECT_EQ(plain.height, 600);
+  ColourBar bar = findColourBar(plain);
+  ASSERT_GE(bar.x, 0);
+  EXPECT_LE(distance(plain.at(bar.x, bar.top), {33, 145, 140}), 12); // viridis(0.5), the whole bar
+  EXPECT_LE(distance(plain.at(bar.x, bar.bottom - 1), {33, 145, 140}), 12);
+  // Shaded teal on the surface: green and blue channels above red wherever the surface is.
+  Coverage c = surfaceCoverage(plain, bar.x - 60, 60);
+  ASSERT_GT(c.count, 10000u);
+  size_t teal = 0;
+  for (int y = c.minY; y <= c.maxY; y++) {
+    for (int x = c.minX; x <= c.maxX; x++) {
+      std::array<int, 3> q = plain.at(x, y);
+      teal += q[1] > q[0] + 20 && q[2] > q[0] + 20;
+    }
+  }
+  EXPECT_GT(teal, c.count * 8 / 10);
+
+  ASSERT_TRUE(succeeded(render("cube.obj", {}, "faceAreas", "edges.png", {"--edges", "on"})));
+  Picture edges = decodePng(dir.path("edges.png"));
+  size_t darker = 0;
+  for (size_t i = 0; i < plain.rgb.size(); i += 3) darker += edges.rgb[i + 1] + 30 < plain.rgb[i + 1];
+  EXPECT_GT(darker, 300u) << "edge lines expected";
+}
+
+TEST_F(CliRender, NanValuesAreGreyWithASwatch) {
+  // interiorVertexIndices has no value (NaN) on the 24 boundary vertices of a 6 × 6 grid.
+  CliResult r = render("grid.obj", meshq_test::planarGrid(6, 6), "interiorVertexIndices", "nan.png");
+  ASSERT_TRUE(succeeded(r));
+  EXPECT_NE(r.out.find("24 non-finite drawn grey"), std::string::npos) << r.out;
+  Picture p = decodePng(dir.path("nan.png"));
+  ColourBar bar = findColourBar(p);
+  ASSERT_GE(bar.x, 0);
+  // The swatch: a block of (128, 128, 128) below the bar.
+  size_t swatch = 0;
+  for (int y = bar.bottom; y < p.height; y++) {
+    for (int x = bar.x - 20; x < bar.x + 20; x++) swatch += distance(p.at(x, y), {128, 128, 128}) == 0;
+  }
+  EXPECT_GT(swatch, 100u);
+  // Triangles touching the boundary are grey (shaded): many pixels with r = g = b on the surface.
+  Coverage c = surfaceCoverage(p, bar.x - 60, 60);
+  size_t grey = 0;
+  for (int y = c.minY; y <= c.maxY; y++) {
+    for (int x = c.minX; x <= c.maxX; x++) {
+      std::array<int, 3> q = p.at(x, y);
+      grey += q[0] == q[1] && q[1] == q[2] && q[0] < 160;
+    }
+  }
+  EXPECT_GT(grey, 5000u);
+}
+
+TEST_F(CliRender, DeterministicAndTheViewChangesThePicture) {
+  TestMesh mesh = meshq_test::torus(2., 0.7, 24, 12);
+  ASSERT_TRUE(succeeded(render("t.obj", mesh, "vertexIndices", "a.png", {"--quiet"})));
+  ASSERT_TRUE(succeeded(render("t.obj", mesh, "vertexIndices", "b.png", {"--quiet"})));
+  EXPECT_EQ(readFile(dir.path("a.png")), readFile(dir.path("b.png")));
+  ASSERT_TRUE(succeeded(render("t.obj", mesh, "vertexIndices", "c.png", {"--quiet", "--view", "90,10", "--up", "z"})));
+  EXPECT_NE(readFile(dir.path("a.png")), readFile(dir.path("c.png")));
+  // Seen from the side with z up, the torus (axis z) is a wide, flat band: wider than tall.
+  Picture side = decodePng(dir.path("c.png"));
+  ColourBar bar = findColourBar(side);
+  Coverage c = surfaceCoverage(side, bar.x - 60, 60);
+  EXPECT_GT(c.maxX - c.minX, 2 * (c.maxY - c.minY));
+}
+
+} // namespace
+} // namespace meshq_cli_test

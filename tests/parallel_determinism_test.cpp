@@ -1,0 +1,249 @@
+// Results do not depend on the thread count: every quantity, operator, mesh construction and
+// reader gives bitwise-identical output with 1 and 2 threads (geometrycentral::setNumThreads).
+
+#include "geometrycentral/surface/meshio.h"
+#include "geometrycentral/utilities/parallel.h"
+
+#include "test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <complex>
+#include <cstdio>
+#include <cstring>
+#include <functional>
+#include <string>
+#include <vector>
+
+using namespace geometrycentral;
+using namespace geometrycentral::surface;
+
+namespace {
+
+// Restores the default thread count when a test ends.
+struct DefaultThreadsAfterTest {
+  ~DefaultThreadsAfterTest() { setNumThreads(0); }
+};
+
+// ---- Byte images of results, compared with ==.
+using Bytes = std::vector<std::string>;
+
+template <typename T>
+std::string bytesOf(const T* data, size_t count) {
+  return std::string(reinterpret_cast<const char*>(data), count * sizeof(T));
+}
+template <typename E, typename T>
+Bytes bytesOf(const MeshData<E, T>& data) {
+  return {bytesOf(data.raw().data(), static_cast<size_t>(data.raw().size()))};
+}
+template <typename T>
+Bytes bytesOf(const Eigen::SparseMatrix<T>& input) {
+  Eigen::SparseMatrix<T> A = input;
+  A.makeCompressed();
+  return {std::to_string(A.rows()) + "x" + std::to_string(A.cols()), bytesOf(A.outerIndexPtr(), A.cols() + 1),
+          bytesOf(A.innerIndexPtr(), A.nonZeros()), bytesOf(A.valuePtr(), A.nonZeros())};
+}
+Bytes bytesOf(double x) { return {bytesOf(&x, 1)}; }
+template <typename... Matrices>
+Bytes bytesOfAll(const Matrices&... matrices) {
+  Bytes out;
+  for (const Bytes& b : {bytesOf(matrices)...}) out.insert(out.end(), b.begin(), b.end());
+  return out;
+}
+
+struct Quantity {
+  const char* name;
+  std::function<void(VertexPositionGeometry&)> require;
+  std::function<Bytes(VertexPositionGeometry&)> bytes;
+};
+
+#define QUANTITY(member, Member)                                                                                       \
+  Quantity {                                                                                                           \
+    #member, [](VertexPositionGeometry& g) { g.require##Member(); },                                                  \
+        [](VertexPositionGeometry& g) { return bytesOf(g.member); }                                                   \
+  }
+
+// Every quantity and operator of the geometry classes, in declaration order.
+const std::vector<Quantity>& allQuantities() {
+  static const std::vector<Quantity> quantities{
+      QUANTITY(vertexIndices, VertexIndices),
+      QUANTITY(interiorVertexIndices, InteriorVertexIndices),
+      QUANTITY(halfedgeIndices, HalfedgeIndices),
+      QUANTITY(cornerIndices, CornerIndices),
+      QUANTITY(edgeIndices, EdgeIndices),
+      QUANTITY(faceIndices, FaceIndices),
+      QUANTITY(boundaryLoopIndices, BoundaryLoopIndices),
+      QUANTITY(edgeLengths, EdgeLengths),
+      QUANTITY(faceAreas, FaceAreas),
+      QUANTITY(vertexDualAreas, VertexDualAreas),
+      QUANTITY(cornerAngles, CornerAngles),
+      QUANTITY(vertexAngleSums, VertexAngleSums),
+      QUANTITY(cornerScaledAngles, CornerScaledAngles),
+      QUANTITY(halfedgeCotanWeights, HalfedgeCotanWeights),
+      QUANTITY(edgeCotanWeights, EdgeCotanWeights),
+      QUANTITY(shapeLengthScale, ShapeLengthScale),
+      QUANTITY(meshLengthScale, MeshLengthScale),
+      QUANTITY(vertexGaussianCurvatures, VertexGaussianCurvatures),
+      QUANTITY(faceGaussianCurvatures, FaceGaussianCurvatures),
+      QUANTITY(halfedgeVectorsInFace, HalfedgeVectorsInFace),
+      QUANTITY(transportVectorsAcrossHalfedge, TransportVectorsAcrossHalfedge),
+      QUANTITY(halfedgeVectorsInVertex, HalfedgeVectorsInVertex),
+      QUANTITY(transportVectorsAlongHalfedge, TransportVectorsAlongHalfedge),
+      QUANTITY(cotanLaplacian, CotanLaplacian),
+      QUANTITY(vertexLumpedMassMatrix, VertexLumpedMassMatrix),
+      QUANTITY(vertexGalerkinMassMatrix, VertexGalerkinMassMatrix),
+      QUANTITY(vertexConnectionLaplacian, VertexConnectionLaplacian),
+      QUANTITY(faceGalerkinMassMatrix, FaceGalerkinMassMatrix),
+      QUANTITY(faceConnectionLaplacian, FaceConnectionLaplacian),
+      QUANTITY(crouzeixRaviartLaplacian, CrouzeixRaviartLaplacian),
+      QUANTITY(crouzeixRaviartMassMatrix, CrouzeixRaviartMassMatrix),
+      QUANTITY(crouzeixRaviartConnectionLaplacian, CrouzeixRaviartConnectionLaplacian),
+      Quantity{"DECOperators", [](VertexPositionGeometry& g) { g.requireDECOperators(); },
+               [](VertexPositionGeometry& g) {
+                 return bytesOfAll(g.hodge0, g.hodge0Inverse, g.hodge1, g.hodge1Inverse, g.hodge2, g.hodge2Inverse,
+                                   g.d0, g.d1);
+               }},
+      QUANTITY(edgeDihedralAngles, EdgeDihedralAngles),
+      QUANTITY(vertexMeanCurvatures, VertexMeanCurvatures),
+      QUANTITY(vertexMinPrincipalCurvatures, VertexMinPrincipalCurvatures),
+      QUANTITY(vertexMaxPrincipalCurvatures, VertexMaxPrincipalCurvatures),
+      QUANTITY(vertexPrincipalCurvatureDirections, VertexPrincipalCurvatureDirections),
+      QUANTITY(facePrincipalCurvatureDirections, FacePrincipalCurvatureDirections),
+      QUANTITY(vertexPositions, VertexPositions),
+      QUANTITY(faceNormals, FaceNormals),
+      QUANTITY(vertexNormals, VertexNormals),
+      QUANTITY(faceTangentBasis, FaceTangentBasis),
+      QUANTITY(vertexTangentBasis, VertexTangentBasis),
+      QUANTITY(vertexDualMeanCurvatureNormals, VertexDualMeanCurvatureNormals),
+      QUANTITY(simplePolygonLaplacian, SimplePolygonLaplacian),
+      QUANTITY(simplePolygonVertexGalerkinMassMatrix, SimplePolygonVertexGalerkinMassMatrix),
+      QUANTITY(simplePolygonVertexLumpedMassMatrix, SimplePolygonVertexLumpedMassMatrix),
+      QUANTITY(polygonLaplacian, PolygonLaplacian),
+      QUANTITY(polygonGradientMatrix, PolygonGradientMatrix),
+      QUANTITY(polygonDivergenceMatrix, PolygonDivergenceMatrix),
+      QUANTITY(polygonVertexLumpedMassMatrix, PolygonVertexLumpedMassMatrix),
+      QUANTITY(polygonVertexConnectionLaplacian, PolygonVertexConnectionLaplacian),
+      Quantity{"polygonDECOperators", [](VertexPositionGeometry& g) { g.requirePolygonDECOperators(); },
+               [](VertexPositionGeometry& g) {
+                 return bytesOfAll(g.polygonD0, g.polygonD1, g.polygonHodge0, g.polygonHodge0Inverse, g.polygonHodge1,
+                                   g.polygonHodge2, g.polygonHodge2Inverse);
+               }},
+  };
+  return quantities;
+}
+
+#undef QUANTITY
+
+// The quantity on a fresh geometry computed with the given thread count; an exception (a
+// quantity that is not defined on this mesh) is part of the result.
+Bytes computeWithThreads(int threads, SurfaceMesh& mesh, const VertexData<Vector3>& positions, const Quantity& q) {
+  setNumThreads(threads);
+  VertexPositionGeometry geometry(mesh, positions);
+  try {
+    q.require(geometry);
+  } catch (const std::exception& e) {
+    return {std::string("throws: ") + e.what()};
+  }
+  return q.bytes(geometry);
+}
+
+// Compares every quantity between 1 and 2 threads; returns how many were computed (not thrown).
+int expectEveryQuantityIndependentOfThreads(SurfaceMesh& mesh, VertexPositionGeometry& input) {
+  DefaultThreadsAfterTest restore;
+  int computed = 0;
+  for (const Quantity& q : allQuantities()) {
+    Bytes serial = computeWithThreads(1, mesh, input.vertexPositions, q);
+    Bytes parallel = computeWithThreads(2, mesh, input.vertexPositions, q);
+    EXPECT_TRUE(serial == parallel) << q.name << " differs between 1 and 2 threads";
+    computed += serial.front().rfind("throws: ", 0) != 0;
+  }
+  return computed;
+}
+
+// The connectivity arrays of a mesh, as bytes.
+Bytes connectivityBytes(const SurfaceMesh& m) {
+  return {bytesOf(m.rawHalfedgeNext().data(), m.rawHalfedgeNext().size()),
+          bytesOf(m.rawHalfedgeVertex().data(), m.rawHalfedgeVertex().size()),
+          bytesOf(m.rawHalfedgeFace().data(), m.rawHalfedgeFace().size()),
+          bytesOf(m.rawHalfedgeEdge().data(), m.rawHalfedgeEdge().size()),
+          bytesOf(m.rawHalfedgeSibling().data(), m.rawHalfedgeSibling().size()),
+          bytesOf(m.rawVertexHalfedge().data(), m.rawVertexHalfedge().size()),
+          bytesOf(m.rawFaceHalfedge().data(), m.rawFaceHalfedge().size()),
+          bytesOf(m.rawEdgeHalfedge().data(), m.rawEdgeHalfedge().size())};
+}
+
+const int allQuantityCount = 54; // the entries of allQuantities()
+
+} // namespace
+
+TEST(ParallelThreads, SetAndGetNumThreads) {
+  DefaultThreadsAfterTest restore;
+  const int defaultThreads = getNumThreads();
+  EXPECT_GE(defaultThreads, 1);
+  setNumThreads(1);
+  EXPECT_EQ(getNumThreads(), 1);
+  setNumThreads(3);
+  EXPECT_EQ(getNumThreads(), 3);
+  setNumThreads(0);
+  EXPECT_EQ(getNumThreads(), defaultThreads);
+  setNumThreads(-4);
+  EXPECT_EQ(getNumThreads(), defaultThreads);
+}
+
+TEST(ParallelDeterminism, EveryQuantityOnAClosedManifoldTriangleMesh) {
+  ASSERT_EQ(allQuantities().size(), static_cast<size_t>(allQuantityCount));
+  auto [mesh, geometry] = meshq_test::makeManifold(meshq_test::icosphere(5)); // 20,480 faces
+  EXPECT_EQ(expectEveryQuantityIndependentOfThreads(*mesh, *geometry), allQuantityCount);
+}
+
+TEST(ParallelDeterminism, EveryQuantityOnAManifoldMeshWithBoundary) {
+  auto [mesh, geometry] = meshq_test::makeManifold(meshq_test::annulus(0.5, 1.0, 160, 40));
+  EXPECT_EQ(expectEveryQuantityIndependentOfThreads(*mesh, *geometry), allQuantityCount);
+}
+
+TEST(ParallelDeterminism, EveryQuantityOnAGeneralMesh) {
+  auto [mesh, geometry] = meshq_test::makeGeneral(meshq_test::torus(2.0, 0.7, 120, 60));
+  EXPECT_GT(expectEveryQuantityIndependentOfThreads(*mesh, *geometry), 40);
+}
+
+TEST(ParallelDeterminism, EveryQuantityOnAQuadMesh) {
+  auto [mesh, geometry] = meshq_test::makeManifold(meshq_test::planarQuadGrid(120, 120));
+  EXPECT_GT(expectEveryQuantityIndependentOfThreads(*mesh, *geometry), 20); // triangle-only ones throw
+}
+
+TEST(ParallelDeterminism, EveryQuantityOnANonManifoldMesh) {
+  auto [mesh, geometry] = meshq_test::makeGeneral(meshq_test::nonManifoldFan(5));
+  EXPECT_GT(expectEveryQuantityIndependentOfThreads(*mesh, *geometry), 20);
+}
+
+TEST(ParallelDeterminism, MeshConstruction) {
+  DefaultThreadsAfterTest restore;
+  const std::vector<std::vector<size_t>> polygons = meshq_test::icosphere(5).polygons;
+  setNumThreads(1);
+  SurfaceMesh general1(polygons);
+  ManifoldSurfaceMesh manifold1(polygons);
+  setNumThreads(2);
+  SurfaceMesh general2(polygons);
+  ManifoldSurfaceMesh manifold2(polygons);
+  EXPECT_TRUE(connectivityBytes(general1) == connectivityBytes(general2));
+  EXPECT_TRUE(connectivityBytes(manifold1) == connectivityBytes(manifold2));
+}
+
+TEST(ParallelDeterminism, Readers) {
+  DefaultThreadsAfterTest restore;
+  auto [mesh, geometry] = meshq_test::makeManifold(meshq_test::icosphere(5));
+  for (std::string type : {"obj", "ply", "off", "stl"}) {
+    std::string path = ::testing::TempDir() + "parallel_determinism." + type;
+    writeSurfaceMesh(*mesh, *geometry, path);
+    Bytes result[2];
+    for (int threads : {1, 2}) {
+      setNumThreads(threads);
+      auto [readMesh, readGeometry] = readSurfaceMesh(path);
+      result[threads - 1] = connectivityBytes(*readMesh);
+      Bytes positions = bytesOf(readGeometry->vertexPositions);
+      result[threads - 1].insert(result[threads - 1].end(), positions.begin(), positions.end());
+    }
+    EXPECT_TRUE(result[0] == result[1]) << type << " reader differs between 1 and 2 threads";
+    std::remove(path.c_str());
+  }
+}
