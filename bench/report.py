@@ -23,6 +23,7 @@ OPERATORS = {"cotanLaplacian", "vertexLumpedMassMatrix", "vertexGalerkinMassMatr
              "simplePolygonVertexLumpedMassMatrix", "polygonLaplacian", "polygonGradientMatrix",
              "polygonDivergenceMatrix", "polygonVertexLumpedMassMatrix", "polygonVertexConnectionLaplacian",
              "polygonDECOperators"}
+FAMILIES = ["read", "parse", "construct", "everything", "quantity", "quantity-general"]
 SCALING = [("everything/manifold", "require everything"), ("read/obj-manifold", "read OBJ"),
            ("construct/manifold", "construct manifold"), ("quantity/cotanLaplacian", "cotanLaplacian")]
 
@@ -65,10 +66,11 @@ def main_table(results, mesh):
     header = ("| case | meshq 1T ms | meshq 2T ms | bare ms | gc ms | gc / meshq 2T | meshq 1T / bare | "
               "2T speed-up | targets |")
     lines = [header, "|" + "---|" * 9]
-    keys = sorted((k for k in results if k[1] == mesh and not k[0].startswith("bare-")),
-                  key=lambda k: (["read", "parse", "construct", "quantity", "everything", "quantity-general"]
-                                 .index(k[0].split("/")[0]) if k[0].split("/")[0] in
-                                 ["read", "parse", "construct", "quantity", "everything", "quantity-general"] else 9, k[0]))
+    def order(key):
+        family = key[0].split("/")[0]
+        return (FAMILIES.index(family) if family in FAMILIES else len(FAMILIES), key[0])
+
+    keys = sorted((k for k in results if k[1] == mesh and not k[0].startswith("bare-")), key=order)
     for key in keys:
         name = key[0]
         family, case = name.split("/", 1)

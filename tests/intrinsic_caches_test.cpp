@@ -264,8 +264,9 @@ TEST(IntrinsicCaches, EdgeLengthGeometryEqualsVertexPositionGeometry) {
   }
 }
 
-// Every kernel gives the same bits on 1 and 2 threads (each loop writes only its own elements and
-// no sum is split between threads).
+// The length-based kernels (EdgeLengthGeometry) give the same bits on 1 and 2 threads (each loop
+// writes only its own elements and no sum is split between threads). parallel_determinism_test
+// checks the same for VertexPositionGeometry.
 TEST(IntrinsicCaches, ResultsDoNotDependOnThreadCount) {
   for (bool manifold : {false, true}) {
     SCOPED_TRACE(manifold ? "manifold" : "general");

@@ -219,7 +219,10 @@ TEST(OperatorsAssembly, CouplingPatternSumsDuplicatesLikeSetFromTriplets) {
   RealSparse direct;
   assembleCoupledMatrix<double>(
       n, ends.size() / 2, [&](size_t k) { return std::make_pair(ends[2 * k], ends[2 * k + 1]); },
-      [&](size_t k, int side) { return CouplingContribution<double>{diagonal[k], off[k] + side}; }, direct);
+      [&](size_t k, int side) {
+        return CouplingContribution<double>{diagonal[k], off[k] + side};
+      },
+      direct);
   std::vector<Eigen::Triplet<double>> t;
   for (size_t i = 0; i < n; i++) t.emplace_back(i, i, 0.);
   for (size_t k = 0; k < ends.size() / 2; k++) {

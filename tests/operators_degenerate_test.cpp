@@ -131,8 +131,8 @@ TEST(OperatorsDegenerate, NonManifoldEdgesKeepTheScalarOperatorsFinite) {
     g->requireVertexGalerkinMassMatrix();
     g->requireDECOperators();
     g->requireEdgeCotanWeights();
-    for (const RealSparse* m : {&g->cotanLaplacian, &g->crouzeixRaviartLaplacian, &g->vertexGalerkinMassMatrix,
-                                &g->hodge1, &g->d0, &g->d1}) {
+    for (const RealSparse* m :
+         {&g->cotanLaplacian, &g->crouzeixRaviartLaplacian, &g->vertexGalerkinMassMatrix, &g->hodge1, &g->d0, &g->d1}) {
       EXPECT_TRUE(allFinite(*m));
     }
     EXPECT_TRUE(allFinite(g->crouzeixRaviartConnectionLaplacian));

@@ -58,6 +58,14 @@ BareKernel bareKernel(const std::string& caseName) {
       {"faceTangentBasis", bareFaceTangentBasis},
       {"vertexTangentBasis", bareVertexTangentBasis},
       {"vertexDualMeanCurvatureNormals", bareVertexDualMeanCurvatureNormals},
+      {"simplePolygonLaplacian", bareSimplePolygonLaplacian},
+      {"simplePolygonVertexGalerkinMassMatrix", bareSimplePolygonVertexGalerkinMassMatrix},
+      {"simplePolygonVertexLumpedMassMatrix", bareSimplePolygonVertexLumpedMassMatrix},
+      {"polygonLaplacian", barePolygonLaplacian},
+      {"polygonGradientMatrix", barePolygonGradientMatrix},
+      {"polygonDivergenceMatrix", barePolygonDivergenceMatrix},
+      {"polygonVertexLumpedMassMatrix", barePolygonVertexLumpedMassMatrix},
+      {"polygonDECOperators", barePolygonDECOperators},
   };
   auto found = kernels.find(caseName);
   return found == kernels.end() ? nullptr : found->second;
@@ -104,6 +112,12 @@ MeshqValue meshqValue(const std::string& caseName, VertexPositionGeometry& g) {
   if (caseName == "DECOperators") {
     return MeshqValue{{}, {&g.hodge0, &g.hodge0Inverse, &g.hodge1, &g.hodge1Inverse, &g.hodge2, &g.hodge2Inverse, &g.d0, &g.d1}, {}};
   }
+  if (caseName == "polygonDECOperators") {
+    return MeshqValue{{},
+                      {&g.polygonD0, &g.polygonD1, &g.polygonHodge0, &g.polygonHodge0Inverse, &g.polygonHodge1,
+                       &g.polygonHodge2, &g.polygonHodge2Inverse},
+                      {}};
+  }
 #define MEMBER(name) {#name, [](VertexPositionGeometry& geometry) { return flatten(geometry.name); }}
   static const std::map<std::string, std::function<MeshqValue(VertexPositionGeometry&)>> members{
       MEMBER(vertexIndices), MEMBER(interiorVertexIndices), MEMBER(halfedgeIndices), MEMBER(cornerIndices),
@@ -118,7 +132,10 @@ MeshqValue meshqValue(const std::string& caseName, VertexPositionGeometry& g) {
       MEMBER(edgeDihedralAngles), MEMBER(vertexMeanCurvatures), MEMBER(vertexMinPrincipalCurvatures),
       MEMBER(vertexMaxPrincipalCurvatures), MEMBER(vertexPrincipalCurvatureDirections),
       MEMBER(facePrincipalCurvatureDirections), MEMBER(faceNormals), MEMBER(vertexNormals), MEMBER(faceTangentBasis),
-      MEMBER(vertexTangentBasis), MEMBER(vertexDualMeanCurvatureNormals),
+      MEMBER(vertexTangentBasis), MEMBER(vertexDualMeanCurvatureNormals), MEMBER(simplePolygonLaplacian),
+      MEMBER(simplePolygonVertexGalerkinMassMatrix), MEMBER(simplePolygonVertexLumpedMassMatrix),
+      MEMBER(polygonLaplacian), MEMBER(polygonGradientMatrix), MEMBER(polygonDivergenceMatrix),
+      MEMBER(polygonVertexLumpedMassMatrix),
   };
 #undef MEMBER
   return members.at(caseName)(g);

@@ -7,7 +7,7 @@
 
 namespace bench {
 
-// The bare kernel for a quantity case, or nullptr (vertexPositions, the polygon operators).
+// The bare kernel for a quantity case, or nullptr (vertexPositions, polygonVertexConnectionLaplacian).
 BareKernel bareKernel(const std::string& caseName);
 
 // Computes (recursively, untimed) the bare results of the case's dependencies into inputs.

@@ -71,4 +71,15 @@ BareValue bareCrouzeixRaviartMassMatrix(const BareMesh&, const BareInputs&);
 BareValue bareCrouzeixRaviartConnectionLaplacian(const BareMesh&, const BareInputs&);
 BareValue bareDECOperators(const BareMesh&, const BareInputs&);
 
+// Polygon-mesh operators on triangle meshes (bare_polygon_operators.cpp); the polygon connection
+// Laplacian has no bare version.
+BareValue bareSimplePolygonLaplacian(const BareMesh&, const BareInputs&);
+BareValue bareSimplePolygonVertexGalerkinMassMatrix(const BareMesh&, const BareInputs&);
+BareValue bareSimplePolygonVertexLumpedMassMatrix(const BareMesh&, const BareInputs&);
+BareValue barePolygonLaplacian(const BareMesh&, const BareInputs&);
+BareValue barePolygonGradientMatrix(const BareMesh&, const BareInputs&);
+BareValue barePolygonDivergenceMatrix(const BareMesh&, const BareInputs&);
+BareValue barePolygonVertexLumpedMassMatrix(const BareMesh&, const BareInputs&);
+BareValue barePolygonDECOperators(const BareMesh&, const BareInputs&);
+
 } // namespace bench

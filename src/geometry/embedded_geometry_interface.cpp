@@ -74,8 +74,7 @@ void EmbeddedGeometryInterface::computeVertexNormals() {
   faceNormalsQ.ensureHave();
   cornerAnglesQ.ensureHave();
   vertexNormals = VertexData<Vector3>(mesh);
-  MeshView view(mesh);
-  vertexNormalsFromFaceNormals(view, OutgoingHalfedges(view), faceNormals.raw().data(), cornerAngles.raw().data(),
+  vertexNormalsFromFaceNormals(MeshView(mesh), faceNormals.raw().data(), cornerAngles.raw().data(),
                                vertexNormals.raw().data());
 }
 
@@ -97,10 +96,9 @@ void EmbeddedGeometryInterface::computeVertexTangentBasis() {
   halfedgeVectorsInVertexQ.ensureHave();
   cornerScaledAnglesQ.ensureHave();
   vertexTangentBasis = VertexData<TangentBasis>(mesh);
-  MeshView view(mesh);
-  vertexTangentBasesFromVertexVectors(view, OutgoingHalfedges(view), vertexPositions.raw().data(),
-                                      vertexNormals.raw().data(), halfedgeVectorsInVertex.raw().data(),
-                                      cornerScaledAngles.raw().data(), vertexTangentBasis.raw().data());
+  vertexTangentBasesFromVertexVectors(MeshView(mesh), vertexPositions.raw().data(), vertexNormals.raw().data(),
+                                      halfedgeVectorsInVertex.raw().data(), cornerScaledAngles.raw().data(),
+                                      vertexTangentBasis.raw().data());
 }
 
 void EmbeddedGeometryInterface::computeVertexDualMeanCurvatureNormals() {
@@ -109,8 +107,8 @@ void EmbeddedGeometryInterface::computeVertexDualMeanCurvatureNormals() {
   edgeCotanWeightsQ.ensureHave();
   vertexPositionsQ.ensureHave();
   vertexDualMeanCurvatureNormals = VertexData<Vector3>(mesh);
-  meanCurvatureNormalsFromCotanWeights(view, IncidentEdges(view), vertexPositions.raw().data(),
-                                       edgeCotanWeights.raw().data(), vertexDualMeanCurvatureNormals.raw().data());
+  meanCurvatureNormalsFromCotanWeights(view, vertexPositions.raw().data(), edgeCotanWeights.raw().data(),
+                                       vertexDualMeanCurvatureNormals.raw().data());
 }
 
 } // namespace surface

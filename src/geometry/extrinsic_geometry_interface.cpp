@@ -16,9 +16,8 @@ void ExtrinsicGeometryInterface::computeVertexMeanCurvatures() {
   edgeLengthsQ.ensureHave();
   edgeDihedralAnglesQ.ensureHave();
   vertexMeanCurvatures = VertexData<double>(mesh);
-  MeshView view(mesh);
-  meanCurvaturesFromDihedralAngles(view, OutgoingHalfedges(view), edgeLengths.raw().data(),
-                                   edgeDihedralAngles.raw().data(), vertexMeanCurvatures.raw().data());
+  meanCurvaturesFromDihedralAngles(MeshView(mesh), edgeLengths.raw().data(), edgeDihedralAngles.raw().data(),
+                                   vertexMeanCurvatures.raw().data());
 }
 
 void ExtrinsicGeometryInterface::computeVertexMinPrincipalCurvatures() {
@@ -48,9 +47,8 @@ void ExtrinsicGeometryInterface::computeVertexPrincipalCurvatureDirections() {
   edgeDihedralAnglesQ.ensureHave();
   halfedgeVectorsInVertexQ.ensureHave();
   vertexPrincipalCurvatureDirections = VertexData<Vector2>(mesh);
-  MeshView view(mesh);
-  vertexPrincipalDirectionsFromDihedralAngles(view, OutgoingHalfedges(view), edgeLengths.raw().data(),
-                                              edgeDihedralAngles.raw().data(), halfedgeVectorsInVertex.raw().data(),
+  vertexPrincipalDirectionsFromDihedralAngles(MeshView(mesh), edgeLengths.raw().data(), edgeDihedralAngles.raw().data(),
+                                              halfedgeVectorsInVertex.raw().data(),
                                               vertexPrincipalCurvatureDirections.raw().data());
 }
 

@@ -39,8 +39,8 @@ struct CouplingContribution {
 // The incidences of each column: key = (row << 32) | (2k + side), where column ends[2k + side]
 // meets coupling k and row is the other end; sorted by row, then coupling, within a column.
 struct CouplingColumns {
-  std::vector<uint32_t> start;      // column c: keys[start[c] .. start[c + 1])
-  std::unique_ptr<uint64_t[]> keys; // uninitialised until bucketed
+  std::vector<uint32_t> start;                                  // column c: keys[start[c] .. start[c + 1])
+  std::unique_ptr<uint64_t[]> keys;                             // uninitialised until bucketed
   std::vector<Eigen::SparseMatrix<double>::StorageIndex> outer; // the CSC column starts
 };
 

@@ -37,7 +37,8 @@ void assembleCrouzeixRaviartLaplacian(const MeshView& m, const double* halfedgeC
 
 void assembleCrouzeixRaviartMassMatrix(const MeshView& m, const double* faceAreas, Eigen::SparseMatrix<double>& M) {
   std::vector<double> edgeAreas = edgeFaceAreaSums(m, faceAreas);
-  diagonalMatrixFrom(m.nEdges, [&](size_t e) { return edgeAreas[e] / 3.; }, M);
+  diagonalMatrixFrom(
+      m.nEdges, [&](size_t e) { return edgeAreas[e] / 3.; }, M);
 }
 
 void assembleCrouzeixRaviartConnectionLaplacian(const MeshView& m, const double* halfedgeCotanWeights,

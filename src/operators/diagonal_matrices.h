@@ -29,12 +29,14 @@ void diagonalMatrixFrom(size_t n, EntryF entry, Eigen::SparseMatrix<double>& mat
 
 // matrix = diag(values[0 .. n)).
 inline void diagonalMatrix(const double* values, size_t n, Eigen::SparseMatrix<double>& matrix) {
-  diagonalMatrixFrom(n, [values](size_t i) { return values[i]; }, matrix);
+  diagonalMatrixFrom(
+      n, [values](size_t i) { return values[i]; }, matrix);
 }
 
 // matrix = diag(1 / values[i]): a zero gives inf (the inverse Hodge stars).
 inline void reciprocalDiagonalMatrix(const double* values, size_t n, Eigen::SparseMatrix<double>& matrix) {
-  diagonalMatrixFrom(n, [values](size_t i) { return 1. / values[i]; }, matrix);
+  diagonalMatrixFrom(
+      n, [values](size_t i) { return 1. / values[i]; }, matrix);
 }
 
 // The same, returned (assigning the result copies it: Eigen 3.4 sparse matrices have no move).

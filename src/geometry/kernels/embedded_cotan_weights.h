@@ -12,7 +12,7 @@ namespace surface {
 // cot θ_k = (p_i − p_k)·(p_j − p_k) / |(p_i − p_k) × (p_j − p_k)|. Zero area gives ±inf (NaN when
 // also degenerate in length), as the formula says.
 inline double halfedgeCotanWeightAt(const MeshView& m, const Vector3* p, size_t h) {
-  const Vector3 pk = p[m.tip(m.heNext[h])];
+  const Vector3& pk = p[m.tip(m.heNext[h])];
   const Vector3 u = p[m.tail(h)] - pk, v = p[m.tip(h)] - pk;
   return 0.5 * dot(u, v) / norm(cross(u, v));
 }

@@ -23,7 +23,7 @@ inline double edgeLengthAt(const MeshView& m, const Vector3* p, size_t e) {
 inline double faceAreaAt(const MeshView& m, const Vector3* p, size_t f) {
   const size_t h0 = m.fHalfedge[f];
   const size_t h1 = m.heNext[h0];
-  const Vector3 p0 = p[m.tail(h0)];
+  const Vector3& p0 = p[m.tail(h0)];
   if (m.allTriangles) return 0.5 * norm(cross(p[m.tail(h1)] - p0, p[m.tip(h1)] - p0));
   Vector3 doubleVectorArea = Vector3::zero();
   for (size_t h = h1; m.heNext[h] != h0; h = m.heNext[h]) {

@@ -3,16 +3,14 @@
 namespace geometrycentral {
 namespace surface {
 
-void meanCurvaturesFromDihedralAngles(const MeshView& m, const OutgoingHalfedges& outgoing, const double* edgeLengths,
-                                      const double* dihedralAngles, double* meanCurvatures) {
-#pragma omp parallel for schedule(static)
-  for (size_t v = 0; v < m.nVertices; v++) {
-    double sum = 0.;
-    outgoing.forEach(v, [&](size_t h) {
-      const size_t e = m.edge(h);
-      sum += dihedralAngles[e] * edgeLengths[e];
-    });
-    meanCurvatures[v] = 0.25 * sum;
+// A serial scatter in halfedge order: one sequential pass (a per-vertex walk of the fan costs
+// several random loads per edge), and a fixed summation order for any thread count.
+void meanCurvaturesFromDihedralAngles(const MeshView& m, const double* edgeLengths, const double* dihedralAngles,
+                                      double* meanCurvatures) {
+  std::fill(meanCurvatures, meanCurvatures + m.nVertices, 0.);
+  for (size_t h = 0; h < m.nHalfedges; h++) {
+    const size_t e = m.edge(h);
+    meanCurvatures[m.tail(h)] += 0.25 * dihedralAngles[e] * edgeLengths[e];
   }
 }
 

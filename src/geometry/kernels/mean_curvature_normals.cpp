@@ -1,16 +1,21 @@
 #include "geometry/kernels/mean_curvature_normals.h"
 
+#include <algorithm>
+
 namespace geometrycentral {
 namespace surface {
 
-void meanCurvatureNormalsFromCotanWeights(const MeshView& m, const IncidentEdges& incident, const Vector3* positions,
-                                          const double* edgeCotanWeights, Vector3* meanCurvatureNormals) {
-#pragma omp parallel for schedule(static)
-  for (size_t v = 0; v < m.nVertices; v++) {
-    const Vector3 pv = positions[v];
-    Vector3 sum = Vector3::zero();
-    incident.forEach(v, [&](size_t e, size_t other) { sum += edgeCotanWeights[e] * (pv - positions[other]); });
-    meanCurvatureNormals[v] = 0.5 * sum;
+// A serial scatter in edge order: one sequential pass over the edges, each adding its term to
+// both ends, in the same order for any thread count.
+void meanCurvatureNormalsFromCotanWeights(const MeshView& m, const Vector3* positions, const double* edgeCotanWeights,
+                                          Vector3* meanCurvatureNormals) {
+  std::fill(meanCurvatureNormals, meanCurvatureNormals + m.nVertices, Vector3::zero());
+  for (size_t e = 0; e < m.nEdges; e++) {
+    const size_t h = m.edgeHalfedge(e);
+    const size_t i = m.tail(h), j = m.tip(h);
+    const Vector3 term = 0.5 * edgeCotanWeights[e] * (positions[i] - positions[j]);
+    meanCurvatureNormals[i] += term;
+    meanCurvatureNormals[j] -= term;
   }
 }
 

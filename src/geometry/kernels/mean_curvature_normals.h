@@ -1,7 +1,6 @@
 #pragma once
 // Integrated mean-curvature normals ½ L P from cotan weights (triangles only).
 
-#include "geometry/kernels/vertex_neighborhoods.h"
 #include "geometry/mesh_view.h"
 #include "geometrycentral/utilities/vector3.h"
 
@@ -11,8 +10,8 @@ namespace surface {
 // (HN)_v = ½ Σ_{edges (v, j)} w_e (p_v − p_j), i.e. ½ (L P)_v for the cotan Laplacian L: the
 // gradient of the surface area with respect to p_v, ≈ H A*_v N_v, pointing outward on convex
 // shapes. Not the same number as vertexMeanCurvatures times a normal.
-void meanCurvatureNormalsFromCotanWeights(const MeshView& m, const IncidentEdges& incident, const Vector3* positions,
-                                          const double* edgeCotanWeights, Vector3* meanCurvatureNormals);
+void meanCurvatureNormalsFromCotanWeights(const MeshView& m, const Vector3* positions, const double* edgeCotanWeights,
+                                          Vector3* meanCurvatureNormals);
 
 } // namespace surface
 } // namespace geometrycentral

@@ -1,5 +1,7 @@
 #include "geometry/kernels/normals.h"
 
+#include <algorithm>
+
 namespace geometrycentral {
 namespace surface {
 
@@ -8,18 +10,18 @@ void faceNormalsFromPositions(const MeshView& m, const Vector3* positions, Vecto
   for (size_t f = 0; f < m.nFaces; f++) faceNormals[f] = faceNormalAt(m, positions, f);
 }
 
-void vertexNormalsFromFaceNormals(const MeshView& m, const OutgoingHalfedges& outgoing, const Vector3* faceNormals,
-                                  const double* cornerAngles, Vector3* vertexNormals) {
-#pragma omp parallel for schedule(static)
-  for (size_t v = 0; v < m.nVertices; v++) {
-    Vector3 sum = Vector3::zero();
-    outgoing.forEach(v, [&](size_t h) {
-      if (!m.isInterior(h)) return;
-      const Vector3& n = faceNormals[m.heFace[h]];
-      if (n.isFinite()) sum += cornerAngles[h] * n;
-    });
-    vertexNormals[v] = unit(sum);
+void vertexNormalsFromFaceNormals(const MeshView& m, const Vector3* faceNormals, const double* cornerAngles,
+                                  Vector3* vertexNormals) {
+  // The weighted sums: a serial scatter in corner order (sequential, and the same order for any
+  // thread count); then each vertex normalises its own sum.
+  std::fill(vertexNormals, vertexNormals + m.nVertices, Vector3::zero());
+  for (size_t h = 0; h < m.nHalfedges; h++) {
+    if (!m.isInterior(h)) continue;
+    const Vector3& n = faceNormals[m.heFace[h]];
+    if (n.isFinite()) vertexNormals[m.tail(h)] += cornerAngles[h] * n;
   }
+#pragma omp parallel for schedule(static)
+  for (size_t v = 0; v < m.nVertices; v++) vertexNormals[v] = unit(vertexNormals[v]);
 }
 
 } // namespace surface

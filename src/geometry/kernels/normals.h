@@ -1,7 +1,6 @@
 #pragma once
 // Face and vertex normals from vertex positions (any polygon).
 
-#include "geometry/kernels/vertex_neighborhoods.h"
 #include "geometry/mesh_view.h"
 #include "geometrycentral/utilities/vector3.h"
 
@@ -19,7 +18,7 @@ inline Vector3 faceNormalAt(const MeshView& m, const Vector3* p, size_t f) {
   size_t h = h0;
   do {
     const size_t hNext = m.heNext[h];
-    const Vector3 pi = p[m.tail(h)];
+    const Vector3& pi = p[m.tail(h)];
     sum += cross(p[m.tail(hNext)] - pi, p[m.tip(hNext)] - pi);
     h = hNext;
   } while (!triangle && h != h0);
@@ -31,8 +30,8 @@ void faceNormalsFromPositions(const MeshView& m, const Vector3* positions, Vecto
 // N_v = unit(Σ over v's corners of θ_c n_f), angle-weighted. Faces whose normal is undefined
 // (degenerate) are left out, so one zero-area face does not spoil its vertices' normals; N_v is
 // NaN only when none of v's faces has a normal.
-void vertexNormalsFromFaceNormals(const MeshView& m, const OutgoingHalfedges& outgoing, const Vector3* faceNormals,
-                                  const double* cornerAngles, Vector3* vertexNormals);
+void vertexNormalsFromFaceNormals(const MeshView& m, const Vector3* faceNormals, const double* cornerAngles,
+                                  Vector3* vertexNormals);
 
 } // namespace surface
 } // namespace geometrycentral

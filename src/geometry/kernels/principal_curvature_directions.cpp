@@ -1,32 +1,30 @@
 #include "geometry/kernels/principal_curvature_directions.h"
 
+#include <algorithm>
+
 namespace geometrycentral {
 namespace surface {
 
 namespace {
 
-// Adds edge e's term −β z²/ℓ to the running sum (the ¼ is applied by the caller).
-inline void addCreaseTerm(Vector2& sum, const Vector2& z, double length, double dihedral) {
-  if (!z.isDefined()) {
-    sum = Vector2::undefined();
-  } else if (dihedral != 0.) {
-    sum += -z * z / length * dihedral;
-  }
+// Edge e's term −¼ β z²/ℓ of halfedge vector z.
+inline Vector2 creaseTerm(const Vector2& z, double length, double dihedral) {
+  if (!z.isDefined()) return Vector2::undefined();
+  if (dihedral == 0.) return Vector2::zero();
+  return -z * z / length * (0.25 * dihedral);
 }
 
 } // namespace
 
-void vertexPrincipalDirectionsFromDihedralAngles(const MeshView& m, const OutgoingHalfedges& outgoing,
-                                                 const double* edgeLengths, const double* dihedralAngles,
-                                                 const Vector2* halfedgeVectorsInVertex, Vector2* directions) {
-#pragma omp parallel for schedule(static)
-  for (size_t v = 0; v < m.nVertices; v++) {
-    Vector2 sum = Vector2::zero();
-    outgoing.forEach(v, [&](size_t h) {
-      const size_t e = m.edge(h);
-      addCreaseTerm(sum, halfedgeVectorsInVertex[h], edgeLengths[e], dihedralAngles[e]);
-    });
-    directions[v] = sum / 4.;
+// A serial scatter in halfedge order (each halfedge adds its term to its tail): sequential, and
+// the same summation order for any thread count.
+void vertexPrincipalDirectionsFromDihedralAngles(const MeshView& m, const double* edgeLengths,
+                                                 const double* dihedralAngles, const Vector2* halfedgeVectorsInVertex,
+                                                 Vector2* directions) {
+  std::fill(directions, directions + m.nVertices, Vector2::zero());
+  for (size_t h = 0; h < m.nHalfedges; h++) {
+    const size_t e = m.edge(h);
+    directions[m.tail(h)] += creaseTerm(halfedgeVectorsInVertex[h], edgeLengths[e], dihedralAngles[e]);
   }
 }
 
@@ -40,10 +38,10 @@ void facePrincipalDirectionsFromDihedralAngles(const MeshView& m, const double* 
     size_t h = h0;
     do {
       const size_t e = m.edge(h);
-      addCreaseTerm(sum, halfedgeVectorsInFace[h], edgeLengths[e], dihedralAngles[e]);
+      sum += creaseTerm(halfedgeVectorsInFace[h], edgeLengths[e], dihedralAngles[e]);
       h = m.heNext[h];
     } while (h != h0);
-    directions[f] = sum / 4.;
+    directions[f] = sum;
   }
 }
 

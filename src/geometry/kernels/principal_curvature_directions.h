@@ -2,7 +2,6 @@
 // Principal curvature directions as 2-symmetric tangent fields (Vector2 read as complex numbers,
 // the direction angle doubled), in the vertex and face frames of the intrinsic tangent spaces.
 
-#include "geometry/kernels/vertex_neighborhoods.h"
 #include "geometry/mesh_view.h"
 #include "geometrycentral/utilities/vector2.h"
 
@@ -15,9 +14,9 @@ namespace surface {
 // on convex regions (the circumferential direction on a cylinder), and |D| ≈ ½(κ_max − κ_min)·A.
 // Edges with β = 0 add nothing (so zero-length edges do not give 0/0); an undefined z_h (a
 // vertex without a tangent space) makes D undefined.
-void vertexPrincipalDirectionsFromDihedralAngles(const MeshView& m, const OutgoingHalfedges& outgoing,
-                                                 const double* edgeLengths, const double* dihedralAngles,
-                                                 const Vector2* halfedgeVectorsInVertex, Vector2* directions);
+void vertexPrincipalDirectionsFromDihedralAngles(const MeshView& m, const double* edgeLengths,
+                                                 const double* dihedralAngles, const Vector2* halfedgeVectorsInVertex,
+                                                 Vector2* directions);
 // Triangles only.
 void facePrincipalDirectionsFromDihedralAngles(const MeshView& m, const double* edgeLengths,
                                                const double* dihedralAngles, const Vector2* halfedgeVectorsInFace,

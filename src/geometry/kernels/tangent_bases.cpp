@@ -8,7 +8,7 @@ void faceTangentBasesFromPositions(const MeshView& m, const Vector3* positions, 
 #pragma omp parallel for schedule(static)
   for (size_t f = 0; f < m.nFaces; f++) {
     const size_t h = m.fHalfedge[f];
-    const Vector3 n = faceNormals[f];
+    const Vector3& n = faceNormals[f];
     const Vector3 basisX = unit((positions[m.tip(h)] - positions[m.tail(h)]).removeComponent(n));
     bases[f] = {{basisX, cross(n, basisX)}};
   }
@@ -29,32 +29,35 @@ Vector3 turnBack(const Vector3& u, const Vector3& n, const Vector2& z, double zN
 
 } // namespace
 
-void vertexTangentBasesFromVertexVectors(const MeshView& m, const OutgoingHalfedges& outgoing, const Vector3* positions,
-                                         const Vector3* vertexNormals, const Vector2* halfedgeVectorsInVertex,
-                                         const double* cornerScaledAngles, TangentBasis3* bases) {
+// The sums of the X estimates are a serial scatter in halfedge order (sequential, the same order
+// for any thread count), accumulated in X's slot; then each vertex finishes its own basis.
+void vertexTangentBasesFromVertexVectors(const MeshView& m, const Vector3* positions, const Vector3* vertexNormals,
+                                         const Vector2* halfedgeVectorsInVertex, const double* cornerScaledAngles,
+                                         TangentBasis3* bases) {
+  for (size_t v = 0; v < m.nVertices; v++) bases[v][0] = Vector3::zero();
+  for (size_t h = 0; h < m.nHalfedges; h++) {
+    const size_t v = m.tail(h);
+    const Vector2& z = halfedgeVectorsInVertex[h];
+    if (!z.isDefined()) {
+      bases[v][0] = Vector3::undefined();
+      continue;
+    }
+    const double r = z.norm();
+    if (!(r > 0.)) continue;
+    const Vector3& n = vertexNormals[v];
+    const Vector3& pv = positions[v];
+    bases[v][0] += turnBack((positions[m.tip(h)] - pv).removeComponent(n), n, z, r);
+    if (m.implicitTwin) continue;
+    const size_t entering = previousHalfedge(m, h);
+    if (m.heSibling[entering] != entering) continue;
+    // h's corner ends at a boundary edge pointing into v (general meshes).
+    bases[v][0] += turnBack((positions[m.tail(entering)] - pv).removeComponent(n), n,
+                            z * Vector2::fromAngle(cornerScaledAngles[h]), r);
+  }
 #pragma omp parallel for schedule(static)
   for (size_t v = 0; v < m.nVertices; v++) {
-    const Vector3 n = vertexNormals[v];
-    const Vector3 pv = positions[v];
-    Vector3 sum = Vector3::zero();
-    outgoing.forEach(v, [&](size_t h) {
-      const Vector2 z = halfedgeVectorsInVertex[h];
-      if (!z.isDefined()) {
-        sum = Vector3::undefined();
-        return;
-      }
-      const double r = z.norm();
-      if (!(r > 0.)) return;
-      sum += turnBack((positions[m.tip(h)] - pv).removeComponent(n), n, z, r);
-      if (m.implicitTwin) return;
-      const size_t entering = previousHalfedge(m, h);
-      if (m.heSibling[entering] != entering) return;
-      // h's corner ends at a boundary edge pointing into v (general meshes).
-      sum += turnBack((positions[m.tail(entering)] - pv).removeComponent(n), n,
-                      z * Vector2::fromAngle(cornerScaledAngles[h]), r);
-    });
-    const Vector3 basisX = unit(sum);
-    bases[v] = {{basisX, cross(n, basisX)}};
+    const Vector3 basisX = unit(bases[v][0]);
+    bases[v] = {{basisX, cross(vertexNormals[v], basisX)}};
   }
 }
 

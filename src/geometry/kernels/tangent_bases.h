@@ -2,7 +2,6 @@
 // World-space tangent bases (X, Y) of the intrinsic face and vertex frames: a tangent vector
 // (a, b) of the frame is a X + b Y in R³. Both are orthonormal with X × Y = the unit normal.
 
-#include "geometry/kernels/vertex_neighborhoods.h"
 #include "geometry/mesh_view.h"
 #include "geometrycentral/utilities/vector2.h"
 #include "geometrycentral/utilities/vector3.h"
@@ -28,9 +27,9 @@ void faceTangentBasesFromPositions(const MeshView& m, const Vector3* positions, 
 // the same angles thus enter on both mesh kinds, and the basis is the manifold one, turned with
 // the frame. The turn uses cos φ = x/|z|, sin φ = y/|z|, without trigonometric calls. Zero-length
 // edges add nothing; an undefined z_h (no tangent space at v) makes the basis undefined.
-void vertexTangentBasesFromVertexVectors(const MeshView& m, const OutgoingHalfedges& outgoing, const Vector3* positions,
-                                         const Vector3* vertexNormals, const Vector2* halfedgeVectorsInVertex,
-                                         const double* cornerScaledAngles, TangentBasis3* bases);
+void vertexTangentBasesFromVertexVectors(const MeshView& m, const Vector3* positions, const Vector3* vertexNormals,
+                                         const Vector2* halfedgeVectorsInVertex, const double* cornerScaledAngles,
+                                         TangentBasis3* bases);
 
 } // namespace surface
 } // namespace geometrycentral
