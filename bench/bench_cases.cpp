@@ -21,13 +21,13 @@ void benchConstruct(benchmark::State& state, const std::string& meshName, bool m
   setFaceCount(state, mesh);
   for (auto _ : state) {
     std::unique_ptr<SurfaceMesh> built;
-    state.SetIterationTime(secondsOf([&] {
+    timeIteration(state, [&] {
       if (manifold) {
         built = std::make_unique<ManifoldSurfaceMesh>(mesh.polygons);
       } else {
         built = std::make_unique<SurfaceMesh>(mesh.polygons);
       }
-    }));
+    });
   }
 }
 
@@ -35,7 +35,7 @@ void benchParse(benchmark::State& state, const std::string& meshName, const std:
   std::string path = meshPath(meshName, extension);
   for (auto _ : state) {
     std::unique_ptr<SimplePolygonMesh> soup;
-    state.SetIterationTime(secondsOf([&] { soup = std::make_unique<SimplePolygonMesh>(path); }));
+    timeIteration(state, [&] { soup = std::make_unique<SimplePolygonMesh>(path); });
     state.counters["faces"] = static_cast<double>(soup->nFaces());
   }
 }
@@ -45,13 +45,13 @@ void benchRead(benchmark::State& state, const std::string& meshName, const std::
   for (auto _ : state) {
     std::unique_ptr<SurfaceMesh> mesh;
     std::unique_ptr<VertexPositionGeometry> geometry;
-    state.SetIterationTime(secondsOf([&] {
+    timeIteration(state, [&] {
       if (manifold) {
         std::tie(mesh, geometry) = readManifoldSurfaceMesh(path);
       } else {
         std::tie(mesh, geometry) = readSurfaceMesh(path);
       }
-    }));
+    });
     state.counters["faces"] = static_cast<double>(mesh->nFaces());
   }
 }
@@ -62,7 +62,7 @@ void benchQuantity(benchmark::State& state, const std::string& meshName, const Q
   for (auto _ : state) {
     VertexPositionGeometry geometry(mesh.mesh(manifold), mesh.positions(manifold));
     for (const std::string& dependency : quantity.dependencies) quantityCase(dependency).require(geometry);
-    state.SetIterationTime(secondsOf([&] { quantity.require(geometry); }));
+    timeIteration(state, [&] { quantity.require(geometry); });
   }
 }
 
@@ -71,7 +71,7 @@ void benchEverything(benchmark::State& state, const std::string& meshName, bool 
   setFaceCount(state, mesh);
   for (auto _ : state) {
     VertexPositionGeometry geometry(mesh.mesh(manifold), mesh.positions(manifold));
-    state.SetIterationTime(secondsOf([&] { requireEverything(geometry); }));
+    timeIteration(state, [&] { requireEverything(geometry); });
   }
 }
 

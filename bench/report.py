@@ -44,12 +44,16 @@ def load(directory):
             if b.get("error_occurred"):
                 results[key][tag] = {"error": b.get("error_message", "error")}
             elif b.get("aggregate_name") == "median":
-                results[key][tag] = {"ms": b["real_time"], "faces": b.get("faces"), "relDiff": b.get("relDiffToMeshq")}
+                results[key][tag] = {"ms": b["real_time"], "cpu_ms": b.get("cpu_ms"), "faces": b.get("faces"),
+                                     "relDiff": b.get("relDiffToMeshq")}
     return results
 
 
-def ms(entry):
-    return entry["ms"] if entry and "ms" in entry else None
+METRIC = "ms"  # or "cpu_ms" (--metric cpu): the single-threaded columns in CPU time
+
+
+def ms(entry, metric=None):
+    return entry.get(metric or METRIC) if entry else None
 
 
 def fmt(x, digits=3):
@@ -63,8 +67,9 @@ def mark(ok):
 
 
 def main_table(results, mesh):
-    header = ("| case | meshq 1T ms | meshq 2T ms | bare ms | gc ms | gc / meshq 2T | meshq 1T / bare | "
-              "2T speed-up | targets |")
+    versus = "meshq 2T" if METRIC == "ms" else "meshq 1T"
+    header = ("| case | meshq 1T ms | meshq 2T ms | bare ms | gc ms | gc / %s | meshq 1T / bare | "
+              "2T speed-up | targets |" % versus)
     lines = [header, "|" + "---|" * 9]
     def order(key):
         family = key[0].split("/")[0]
@@ -78,11 +83,12 @@ def main_table(results, mesh):
         bare = results.get(("bare-" + name, mesh), {}).get("meshq-1t")
         if family == "read":
             bare = bare or results.get(("bare-read/" + case.split("-")[0] + "-manifold", mesh), {}).get("meshq-1t")
-        m1, m2, b, g = ms(row.get("meshq-1t")), ms(row.get("meshq-2t")), ms(bare), ms(row.get("gc"))
-        fast = m2 if m2 is not None else m1
+        m1, m2, b, g = ms(row.get("meshq-1t")), ms(row.get("meshq-2t"), "ms"), ms(bare), ms(row.get("gc"))
+        fast = m2 if m2 is not None and METRIC == "ms" else m1
         versus_gc = g / fast if g and fast else None
         versus_bare = m1 / b if m1 and b else None
-        speedup = m1 / m2 if m1 and m2 else None
+        wall1 = ms(row.get("meshq-1t"), "ms")
+        speedup = wall1 / m2 if wall1 and m2 else None
         targets = []
         gc_target = {"read": 10, "construct": 5, "everything": 5}.get(family)
         if family in ("quantity", "quantity-general"):
@@ -92,7 +98,7 @@ def main_table(results, mesh):
                 targets.append("gc ≥%d× %s" % (gc_target, mark(versus_gc >= gc_target)))
             if family in ("quantity", "parse") and versus_bare is not None:
                 targets.append("bare ≤1.5× %s" % mark(versus_bare <= 1.5))
-            if m1 is not None and m1 > 10 and speedup is not None:
+            if wall1 is not None and wall1 > 10 and speedup is not None:
                 targets.append("2T ≥1.7× %s" % mark(speedup >= 1.7))
         errors = [t + ": " + e["error"][:60] for t, e in row.items() if "error" in e]
         if errors:
@@ -160,12 +166,16 @@ def main():
     parser.add_argument("dir")
     parser.add_argument("--allocator", default="default")
     parser.add_argument("--target-mesh", default="spot_4")
+    parser.add_argument("--metric", choices=["wall", "cpu"], default="wall")
     parser.add_argument("--plot")
     parser.add_argument("--plotter", default="build-bench/bench/meshq_bench_plot")
     args = parser.parse_args()
+    global METRIC
+    METRIC = "cpu_ms" if args.metric == "cpu" else "ms"
     directory = os.path.join(args.dir, args.allocator)
     results = load(directory)
-    print("## %s, allocator: %s\n" % (args.target_mesh, args.allocator))
+    print("## %s, allocator: %s, single-threaded columns in %s time\n"
+          % (args.target_mesh, args.allocator, "wall-clock" if args.metric == "wall" else "CPU"))
     print(main_table(results, args.target_mesh) + "\n")
     memory = memory_table(directory)
     if memory:

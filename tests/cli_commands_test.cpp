@@ -6,8 +6,10 @@
 
 #include "geometrycentral/surface/meshio.h"
 
+#include <cerrno>
 #include <cmath>
 #include <map>
+#include <pty.h>
 #include <regex>
 
 namespace meshq_cli_test {
@@ -373,6 +375,55 @@ TEST(CliHelp, QuietSilencesStatusLinesButNotResults) {
   CliResult info = runCli({"info", mesh, "--quiet"});
   ASSERT_TRUE(succeeded(info));
   EXPECT_NE(info.out.find("surface report"), std::string::npos);
+}
+
+// With stderr on a terminal, a step longer than a second shows a progress line ending in
+// "done in <t> s"; a step under a second shows none. (With stderr redirected, as in every other test,
+// stderr stays empty.) The built-in torus at resolution 600 (720 000 vertices) takes about 1-2 s
+// to generate on the development machine; the check adapts to the time the report measured.
+TEST(CliHelp, ProgressLinesOnlyOnATerminalAndOnlyForLongSteps) {
+  int master = -1, slave = -1;
+  ASSERT_EQ(openpty(&master, &slave, nullptr, nullptr, nullptr), 0);
+  TempDir dir;
+  std::string report = dir.path("report.txt");
+  std::string program = MESHQ_CLI_PATH;
+  std::string resolutionFlag = "--resolution", resolution = "600";
+  std::vector<char*> argv{program.data(), resolutionFlag.data(), resolution.data(), nullptr};
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, report.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, slave, STDERR_FILENO);
+  posix_spawn_file_actions_addclose(&actions, master);
+  posix_spawn_file_actions_addclose(&actions, slave);
+  pid_t pid;
+  ASSERT_EQ(posix_spawn(&pid, program.c_str(), &actions, nullptr, argv.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&actions);
+  close(slave);
+  std::string terminal;
+  char buffer[256];
+  for (;;) {
+    ssize_t n = read(master, buffer, sizeof buffer);
+    if (n > 0) {
+      terminal.append(buffer, size_t(n));
+    } else if (n < 0 && errno == EINTR) {
+      continue;
+    } else {
+      break; // EIO once the child has closed the terminal
+    }
+  }
+  close(master);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+
+  std::string out = readFile(report);
+  std::string timing = reportLine(out, "generate torus");
+  double seconds = numbersIn(timing)[0] * (timing.find(" ms") != std::string::npos ? 1e-3 : 1.);
+  bool progressShown = terminal.find("meshq: generate torus ... done in") != std::string::npos;
+  if (seconds > 1.3) EXPECT_TRUE(progressShown) << "step took " << seconds << " s; terminal: " << terminal;
+  if (seconds < 0.8) EXPECT_FALSE(progressShown) << "step took " << seconds << " s; terminal: " << terminal;
+  // Whatever appears is a progress line, never an error.
+  EXPECT_EQ(terminal.find("error"), std::string::npos) << terminal;
 }
 
 } // namespace

@@ -79,7 +79,7 @@ TEST_F(CliErrors, TriangleOnlyQuantityOnQuadsShowsTheLibraryMessage) {
   }
 }
 
-TEST_F(CliErrors, ManifoldOnlyQuantityOnGeneralMeshAndManifoldReaderOnBadInput) {
+TEST_F(CliErrors, ManifoldReaderOnBadInputAndFailingDependencies) {
   // Non-manifold and non-orientable inputs are refused by the manifold reader.
   std::string line = expectFailure({"info", path("fan.obj"), "--manifold"}, 1);
   EXPECT_TRUE(contains(line, "fan.obj")) << line;
@@ -87,9 +87,12 @@ TEST_F(CliErrors, ManifoldOnlyQuantityOnGeneralMeshAndManifoldReaderOnBadInput) 
                        "a.csv");
   EXPECT_TRUE(contains(line, "moebius.obj")) << line;
   EXPECT_TRUE(contains(line, "orient")) << line;
-  // halfedgeVectorsInVertex exists only on a ManifoldSurfaceMesh (SPEC §7.4).
-  line = expectFailure({"compute", path("tet.obj"), "-q", "halfedgeVectorsInVertex", "-o", path("h.csv")}, 1, "h.csv");
-  EXPECT_TRUE(contains(line, "cannot compute halfedgeVectorsInVertex")) << line;
+  // A triangle-only dependency: the message names the quantity asked for and the one that failed.
+  line = expectFailure({"compute", path("quads.obj"), "--manifold", "-q", "transportVectorsAcrossHalfedge", "-o",
+                        path("t.csv")},
+                       1, "t.csv");
+  EXPECT_TRUE(contains(line, "cannot compute transportVectorsAcrossHalfedge: halfedgeVectorsInFace: faces must be "
+                             "triangular")) << line;
 }
 
 TEST_F(CliErrors, UnwritableOutputs) {
@@ -191,6 +194,16 @@ TEST_F(CliErrors, DegenerateInputDoesNotCrash) {
   EXPECT_NE(r.exitCode, -1) << "crashed";
   r = runCli({"render", path("degenerate.obj"), "-q", "faceAreas", "-o", path("d.png"), "--quiet"});
   EXPECT_TRUE(succeeded(r));
+
+  // No faces (the unused vertices are dropped by the reader): an empty report, nothing to draw.
+  std::ofstream(path("empty.obj")) << "v 0 0 0\nv 1 0 0\n";
+  r = runCli({"info", path("empty.obj")});
+  ASSERT_TRUE(succeeded(r));
+  EXPECT_TRUE(contains(r.out, "0 vertices, 0 edges, 0 faces")) << r.out;
+  EXPECT_TRUE(contains(r.out, "no finite values")) << r.out;
+  std::string line = expectFailure({"render", path("empty.obj"), "-q", "vertexIndices", "-o", path("e.png")}, 1,
+                                   "e.png");
+  EXPECT_TRUE(contains(line, "empty.obj: nothing to draw")) << line;
 }
 
 } // namespace

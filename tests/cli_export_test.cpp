@@ -109,7 +109,7 @@ TEST_F(CliExport, CsvHasOneRowPerFaceAndExactValues) {
 }
 
 TEST_F(CliExport, CsvHalfedgeAndCornerRowsFollowTheMeshKind) {
-  std::string mesh = write("grid.obj", meshq_test::planarGrid(3, 2));
+  std::string mesh = write("grid.obj", meshq_test::planarGrid(3, 3)); // square cells
   for (bool manifold : {false, true}) {
     Loaded l = load(mesh, manifold);
     std::string halfedges = dir.path("h.csv"), corners = dir.path("c.csv");

@@ -59,6 +59,7 @@ const std::vector<std::string> kMatrices = {"cotanLaplacian", "vertexLumpedMassM
 struct Case {
   std::string mesh, mode;
 };
+void PrintTo(const Case& c, std::ostream* out) { *out << c.mesh << " (" << c.mode << ")"; }
 std::string caseName(const ::testing::TestParamInfo<Case>& info) {
   std::string name = info.param.mesh.substr(0, info.param.mesh.find('.')) + "_" + info.param.mode;
   for (char& c : name) {
@@ -158,8 +159,8 @@ INSTANTIATE_TEST_SUITE_P(FullDumps, CliReference,
                                            Case{"dodecahedron_poly.obj", "general"},
                                            Case{"dodecahedron_poly.obj", "manifold"}, Case{"moebius.obj", "general"},
                                            Case{"moebius.obj", "manifold"}, Case{"fan3.obj", "general"},
-                                           Case{"hourglass_ico.obj", "general"},
-                                           Case{"hourglass_ico.obj", "manifold"}),
+                                           Case{"platonic_shelf.obj", "general"},
+                                           Case{"platonic_shelf.obj", "manifold"}),
                          caseName);
 
 } // namespace

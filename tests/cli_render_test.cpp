@@ -42,17 +42,23 @@ int distance(std::array<int, 3> a, std::array<int, 3> b) {
   return std::max({std::abs(a[0] - b[0]), std::abs(a[1] - b[1]), std::abs(a[2] - b[2])});
 }
 
-// The colour bar: the longest vertical run, in the right third of the picture, of saturated
-// pixels changing smoothly from one row to the next.
+// The colour bar: the longest vertical run, in the right third of the picture, of rows that are
+// uniform over 6 pixels, differ from the background and change smoothly from one row to the next.
 struct ColourBar {
   int x = -1, top = 0, bottom = 0; // bottom exclusive
 };
 ColourBar findColourBar(const Picture& p) {
+  auto barRow = [&](int x, int y) {
+    for (int k = 1; k < 6; k++) {
+      if (p.at(x + k, y) != p.at(x, y)) return false;
+    }
+    return distance(p.at(x, y), p.at(0, y)) > 12;
+  };
   ColourBar best;
-  for (int x = 2 * p.width / 3; x < p.width; x++) {
+  for (int x = 2 * p.width / 3; x + 6 < p.width; x++) {
     int start = 0;
     for (int y = 1; y <= p.height; y++) {
-      bool continues = y < p.height && distance(p.at(x, y), p.at(x, y - 1)) <= 12 && distance(p.at(x, y), p.at(0, y)) > 20;
+      bool continues = y < p.height && barRow(x, y) && barRow(x, y - 1) && distance(p.at(x, y), p.at(x, y - 1)) <= 12;
       if (!continues) {
         if (y - start > best.bottom - best.top) best = {x, start, y};
         start = y;
@@ -195,11 +201,14 @@ TEST_F(CliRender, PerFaceConstantFieldIsOneColourAndEdgesCanBeDrawn) {
   }
   EXPECT_GT(teal, c.count * 8 / 10);
 
-  ASSERT_TRUE(succeeded(render("cube.obj", {}, "faceAreas", "edges.png", {"--edges", "on"})));
-  Picture edges = decodePng(dir.path("edges.png"));
+  // Polygon sides as lines: a flat grid of unit-area quads, with and without edges.
+  TestMesh grid = meshq_test::planarQuadGrid(4, 4);
+  ASSERT_TRUE(succeeded(render("grid.obj", grid, "faceAreas", "edges.png", {"--edges", "on", "--quiet"})));
+  ASSERT_TRUE(succeeded(render("grid.obj", grid, "faceAreas", "noedges.png", {"--edges", "off", "--quiet"})));
+  Picture with = decodePng(dir.path("edges.png")), without = decodePng(dir.path("noedges.png"));
   size_t darker = 0;
-  for (size_t i = 0; i < plain.rgb.size(); i += 3) darker += edges.rgb[i + 1] + 30 < plain.rgb[i + 1];
-  EXPECT_GT(darker, 300u) << "edge lines expected";
+  for (size_t i = 0; i < with.rgb.size(); i += 3) darker += with.rgb[i + 1] + 30 < without.rgb[i + 1];
+  EXPECT_GT(darker, 2000u) << "edge lines expected"; // 3 + 3 interior lines across the grid, and the border
 }
 
 TEST_F(CliRender, NanValuesAreGreyWithASwatch) {
@@ -226,6 +235,17 @@ TEST_F(CliRender, NanValuesAreGreyWithASwatch) {
     }
   }
   EXPECT_GT(grey, 5000u);
+}
+
+TEST_F(CliRender, NoFiniteValueAtAllGivesAGreyPicture) {
+  // Every vertex of a lone triangle is on the boundary: interiorVertexIndices is NaN everywhere.
+  CliResult r = render("triangle.obj", meshq_test::singleTriangle(), "interiorVertexIndices", "grey.png");
+  ASSERT_TRUE(succeeded(r));
+  EXPECT_NE(r.out.find("3 non-finite drawn grey"), std::string::npos) << r.out;
+  Picture p = decodePng(dir.path("grey.png"));
+  ColourBar bar = findColourBar(p);
+  ASSERT_GE(bar.x, 0);
+  EXPECT_EQ(p.at(bar.x, (bar.top + bar.bottom) / 2), (std::array<int, 3>{128, 128, 128}));
 }
 
 TEST_F(CliRender, DeterministicAndTheViewChangesThePicture) {

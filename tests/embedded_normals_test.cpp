@@ -38,18 +38,24 @@ void expectOrthonormalRightHanded(const std::array<Vector3, 2>& basis, const Vec
 
 // ---- Face normals
 
-TEST(ExtrinsicFaceNormals, UnitAndOutwardOnClosedConvexMeshes) {
+TEST(ExtrinsicFaceNormals, FaceAndVertexNormalsAreUnitAndOutwardOnClosedConvexMeshes) {
   for (const TestMesh& m : {tetrahedron(), cubeQuads(), octahedron(), icosphere(2), uvSphere(6, 9),
                             ellipsoid(2, 1., 2., 0.5)}) {
     for (bool manifold : {false, true}) {
       MeshAndGeometry s = build(m, manifold);
       s.geometry->requireFaceNormals();
+      s.geometry->requireVertexNormals();
       Vector3 c = centroid(m);
       for (Face f : s.mesh->faces()) {
         Vector3 n = s.geometry->faceNormals[f];
         EXPECT_NEAR(n.norm(), 1., 1e-14);
         Vector3 p = s.geometry->inputVertexPositions[f.halfedge().vertex()];
         EXPECT_GT(dot(n, p - c), 0.);
+      }
+      for (Vertex v : s.mesh->vertices()) {
+        Vector3 n = s.geometry->vertexNormals[v];
+        EXPECT_NEAR(n.norm(), 1., 1e-14);
+        EXPECT_GT(dot(n, s.geometry->inputVertexPositions[v] - c), 0.);
       }
     }
   }

@@ -210,8 +210,15 @@ TEST(ExtrinsicPrincipalCurvatures, TorusMatchesTheAnalyticValues) {
     g.requireVertexDualAreas();
     g.requireVertexMinPrincipalCurvatures();
     g.requireVertexMaxPrincipalCurvatures();
+    g.requireVertexGaussianCurvatures();
     double err = 0.;
     for (Vertex v : t.mesh->vertices()) {
+      // The analytic ranges, with room for the discretisation error at this resolution.
+      double A = g.vertexDualAreas[v];
+      EXPECT_GT(g.vertexMeanCurvatures[v] / A, 0.25 - 0.01);
+      EXPECT_LT(g.vertexMeanCurvatures[v] / A, 0.625 + 0.01);
+      EXPECT_GT(g.vertexGaussianCurvatures[v] / A, -0.5 - 0.02);
+      EXPECT_LT(g.vertexGaussianCurvatures[v] / A, 0.25 + 0.02);
       Vector3 p = g.inputVertexPositions[v];
       double cosV = (std::hypot(p.x, p.y) - R) / r;
       double H = (R + 2. * r * cosV) / (2. * r * (R + r * cosV));

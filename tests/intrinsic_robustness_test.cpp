@@ -321,7 +321,7 @@ TEST(IntrinsicRobustness, PolygonFacesThrowNamingTheQuantity) {
     expectThrowNaming([&] { g.requireVertexGaussianCurvatures(); }, "cornerAngles");
     expectThrowNaming([&] { g.requireFaceGaussianCurvatures(); }, "faceGaussianCurvatures");
     expectThrowNaming([&] { g.requireHalfedgeVectorsInFace(); }, "halfedgeVectorsInFace");
-    expectThrowNaming([&] { g.requireTransportVectorsAcrossHalfedge(); }, "halfedgeVectorsInFace");
+    expectThrowNaming([&] { g.requireTransportVectorsAcrossHalfedge(); }, "transportVectorsAcrossHalfedge");
     expectThrowNaming([&] { g.requireTransportVectorsAlongHalfedge(); }, "cornerAngles");
     expectThrowNaming([&] { g.requireShapeLengthScale(); }, "faceAreas");
     expectThrowNaming([&] { g.faceArea(mesh->face(0)); }, "faceArea");
@@ -341,6 +341,6 @@ TEST(IntrinsicRobustness, PolygonFacesThrowNamingTheQuantity) {
     for (Vertex v : mesh->vertices()) EXPECT_NEAR(positions.vertexGaussianCurvatures[v], PI / 2., 1e-14);
     expectThrowNaming([&] { positions.requireFaceGaussianCurvatures(); }, "faceGaussianCurvatures");
     expectThrowNaming([&] { positions.requireHalfedgeVectorsInFace(); }, "halfedgeVectorsInFace");
-    expectThrowNaming([&] { positions.requireTransportVectorsAcrossHalfedge(); }, "halfedgeVectorsInFace");
+    expectThrowNaming([&] { positions.requireTransportVectorsAcrossHalfedge(); }, "transportVectorsAcrossHalfedge");
   }
 }

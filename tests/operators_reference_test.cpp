@@ -270,7 +270,10 @@ size_t checkGeometry(SurfaceMesh& mesh, IntrinsicGeometryInterface& geometry, co
         continue;
       }
     }
-    if (general && name == "d1" && !mesh.isOriented()) mine = referenceSignedD1(mesh, mine);
+    if (name == "d1") {
+      EXPECT_EQ(maxAbsEntry(RealSparse(geometry.d1 * geometry.d0)), 0.); // on every mesh, unlike the reference
+      if (general && !mesh.isOriented()) mine = referenceSignedD1(mesh, mine);
+    }
     if (ref.matrices.count(key)) {
       if (faceDeviation) {
         EXPECT_TRUE(interiorFaceRowsMatch(mesh, mine, ref.matrices.at(key)));

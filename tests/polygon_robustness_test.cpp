@@ -100,6 +100,31 @@ TEST(PolygonRobustness, RigidMotionAndScaling) {
   }
 }
 
+// Renumbering the vertices renumbers the rows and columns of the vertex operators, nothing else.
+TEST(PolygonRobustness, VertexRenumberingPermutesTheOperators) {
+  TestMesh m = bumpyMixedMesh(4);
+  const size_t n = m.positions.size();
+  std::vector<size_t> newIndex(n);
+  for (size_t v = 0; v < n; v++) newIndex[v] = (7 * v + 3) % n; // a bijection: gcd(7, n) = 1
+  ASSERT_NE(n % 7, 0u);
+  TestMesh renumbered = m;
+  for (size_t v = 0; v < n; v++) renumbered.positions[newIndex[v]] = m.positions[v];
+  for (auto& poly : renumbered.polygons)
+    for (size_t& v : poly) v = newIndex[v];
+
+  auto [mesh, g] = makeManifold(m);
+  auto [mesh2, g2] = makeManifold(renumbered);
+  PolygonOperators a = computeAll(*g), b = computeAll(*g2);
+  Eigen::PermutationMatrix<Eigen::Dynamic> P(n);
+  for (size_t v = 0; v < n; v++) P.indices()[v] = int(newIndex[v]);
+  for (auto [before, after] : {std::make_pair(&a.simpleLaplacian, &b.simpleLaplacian),
+                               std::make_pair(&a.simpleGalerkin, &b.simpleGalerkin),
+                               std::make_pair(&a.laplacian, &b.laplacian), std::make_pair(&a.lumped, &b.lumped)}) {
+    RealSparse permuted = P * (*before) * P.transpose();
+    EXPECT_LT(relativeDifference(*after, permuted), 1e-14);
+  }
+}
+
 // Positions far from the origin: the virtual-refinement operators only use position differences
 // formed corner by corner, so moving the mesh by 1e6 changes them only by the rounding of the
 // moved coordinates themselves (about 1e-10 of a unit-size cell).

@@ -35,7 +35,7 @@ void benchBareQuantity(benchmark::State& state, const std::string& meshName, con
   BareKernel kernel = bareKernel(caseName);
   BareValue result;
   for (auto _ : state) {
-    state.SetIterationTime(secondsOf([&] { result = kernel(mesh, inputs); }));
+    timeIteration(state, [&] { result = kernel(mesh, inputs); });
   }
   try {
     BenchMesh& benchmarkMesh = benchMesh(meshName);
@@ -56,7 +56,7 @@ void registerBareBenchmarks(const std::string& meshName) {
     state.counters["faces"] = static_cast<double>(soup.nFaces());
     for (auto _ : state) {
       BareMesh built;
-      state.SetIterationTime(secondsOf([&] { built = bareConstructManifold(soup); }));
+      timeIteration(state, [&] { built = bareConstructManifold(soup); });
     }
   });
   for (std::string extension : {".obj", ".ply"}) {
@@ -65,14 +65,14 @@ void registerBareBenchmarks(const std::string& meshName) {
     addBenchmark("bare-parse/" + format + suffix, [=](benchmark::State& state) {
       for (auto _ : state) {
         PlainSoup soup;
-        state.SetIterationTime(secondsOf([&] { soup = bareParse(path, extension); }));
+        timeIteration(state, [&] { soup = bareParse(path, extension); });
         state.counters["faces"] = static_cast<double>(soup.nFaces());
       }
     });
     addBenchmark("bare-read/" + format + "-manifold" + suffix, [=](benchmark::State& state) {
       for (auto _ : state) {
         BareMesh built;
-        state.SetIterationTime(secondsOf([&] { built = bareConstructManifold(bareParse(path, extension)); }));
+        timeIteration(state, [&] { built = bareConstructManifold(bareParse(path, extension)); });
         state.counters["faces"] = built.nFaces;
       }
     });
@@ -80,7 +80,7 @@ void registerBareBenchmarks(const std::string& meshName) {
       addBenchmark("bare-parse/ply-bytes" + suffix, [=](benchmark::State& state) {
         for (auto _ : state) {
           std::string bytes;
-          state.SetIterationTime(secondsOf([&] { bytes = readWholeFile(path); }));
+          timeIteration(state, [&] { bytes = readWholeFile(path); });
           state.counters["MB"] = bytes.size() / 1e6;
         }
       });

@@ -6,6 +6,7 @@
 
 #include "image.h"
 
+#include <cmath>
 #include <vector>
 
 namespace meshq {
@@ -36,6 +37,8 @@ struct ColourRange {
   size_t nonFiniteCount; // NaN and ±inf (drawn grey)
   // Position of `value` in [0, 1] (0.5 when the range is a single value).
   double normalized(double value) const;
+  // No finite value at all: nothing to map (the bar is drawn grey, without ticks).
+  bool empty() const { return !std::isfinite(low); }
 };
 ColourRange robustColourRange(const std::vector<double>& values);
 

@@ -54,6 +54,7 @@ int runRender(const RenderOptions& options) {
   StepTimer timer(!options.quiet);
   SurfaceInput input =
       timer.run("read " + options.meshPath, [&]() { return readSurfaceFile(options.meshPath, options.manifold); });
+  if (input.mesh->nFaces() == 0) throw std::runtime_error(input.description + ": nothing to draw (the mesh has no faces)");
   QuantityValues values = timer.run("compute " + quantity.name, [&]() { return computeQuantity(quantity, input); });
 
   PictureRequest request;

@@ -40,11 +40,11 @@ private:
     if (wake.wait_for(lock, std::chrono::seconds(1), [this]() { return finished; })) return;
     for (;;) {
       double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      std::fprintf(stderr, "\rmeshq: %s ... %.1f s", label.c_str(), elapsed);
+      std::fprintf(stderr, "\rmeshq: %s ... %.1f s\033[K", label.c_str(), elapsed);
       std::fflush(stderr);
       if (wake.wait_for(lock, std::chrono::milliseconds(250), [this]() { return finished; })) {
         elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        std::fprintf(stderr, "\rmeshq: %s ... done in %.1f s\n", label.c_str(), elapsed);
+        std::fprintf(stderr, "\rmeshq: %s ... done in %.1f s\033[K\n", label.c_str(), elapsed);
         std::fflush(stderr);
         return;
       }

@@ -66,7 +66,7 @@ void paintSurface(const PictureRequest& request, Image& image, int viewportX, in
   Camera camera = fitCamera(request.surface.positions, request.view, viewportX * factor, viewportY * factor,
                             viewportWidth * factor, viewportHeight * factor, 0.04);
   Fragments fragments = rasterize(request.surface, camera, image.width * factor, image.height * factor);
-  const double lineHalfWidth = 0.75 * factor;
+  const double lineHalfWidth = 0.9 * factor;
   for (int y = viewportY; y < viewportY + viewportHeight; y++) {
     for (int x = viewportX; x < viewportX + viewportWidth; x++) {
       double sum[3] = {0., 0., 0.};
@@ -93,6 +93,7 @@ std::string tickLabel(double value) {
 
 // Tick values: five evenly spaced over the range (one if the range is a single value).
 std::vector<double> tickValues(const ColourRange& range) {
+  if (range.empty()) return {};
   if (range.high == range.low) return {range.low};
   std::vector<double> ticks;
   for (int i = 0; i <= 4; i++) ticks.push_back(range.low + (range.high - range.low) * i / 4.);
@@ -114,7 +115,7 @@ void paintColourBar(const PictureRequest& request, Image& image, int panelX, int
   for (int y = top; y < bottom; y++) {
     bool singleValue = request.range.high == request.range.low;
     double t = singleValue || barHeight <= 1 ? 0.5 : 1. - double(y - top) / double(barHeight - 1);
-    image.fillRectangle(barX, y, barWidth, 1, map.at(t));
+    image.fillRectangle(barX, y, barWidth, 1, request.range.empty() ? kNanGrey : map.at(t));
   }
   image.fillRectangle(barX - 1, top - 1, barWidth + 2, 1, kFrame);
   image.fillRectangle(barX - 1, bottom, barWidth + 2, 1, kFrame);

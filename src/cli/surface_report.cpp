@@ -99,7 +99,7 @@ void printGaussBonnet(SurfaceMesh& mesh, ReportQuantities& quantities, std::ostr
   for (double k : gaussian.values.values) totalCurvature += k;
   if (!mesh.hasBoundary()) {
     double expected = 2. * PI * mesh.eulerCharacteristic();
-    out << formatted("  Gauss-Bonnet sum K_v = %.10g   2 pi chi = %.10g   difference %.2e\n", totalCurvature, expected,
+    out << formatted("  Gauss-Bonnet sum K_v = %.15g   2 pi chi = %.15g   difference %.2e\n", totalCurvature, expected,
                      std::fabs(totalCurvature - expected));
   } else {
     // With boundary, K_v = 0 at boundary vertices and the boundary's geodesic curvature
@@ -119,7 +119,7 @@ void printGaussBonnet(SurfaceMesh& mesh, ReportQuantities& quantities, std::ostr
     double chiOpen = double(mesh.nVertices()) - double(mesh.nEdges()) + double(mesh.nFaces());
     double expected = 2. * PI * chiOpen;
     double total = totalCurvature + geodesicCurvature;
-    out << formatted("  Gauss-Bonnet sum K_v + sum_boundary (pi - angle sum) = %.10g   2 pi (V - E + F) = %.10g   "
+    out << formatted("  Gauss-Bonnet sum K_v + sum_boundary (pi - angle sum) = %.15g   2 pi (V - E + F) = %.15g   "
                      "difference %.2e\n",
                      total, expected, std::fabs(total - expected));
   }
@@ -164,6 +164,10 @@ void printCurvatures(ReportQuantities& quantities, const ExactTorusValues* exact
     }
     Summary s = summarize(row.integrated ? perUnitArea(values.values.values, dualAreas.values.values)
                                          : values.values.values);
+    if (s.finiteCount == 0) {
+      out << formatted("    %-30s no finite values\n", row.label);
+      continue;
+    }
     out << formatted("    %-30s %12.6g %12.6g %12.6g", row.label, s.min, s.median, s.max);
     if (exact) out << formatted("   [%.6g, %.6g]", (exact->*row.exactRange).first, (exact->*row.exactRange).second);
     size_t nonFinite = s.nanCount + s.infCount;

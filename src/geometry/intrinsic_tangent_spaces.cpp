@@ -22,9 +22,11 @@ void IntrinsicGeometryInterface::computeHalfedgeVectorsInFace() {
 }
 
 void IntrinsicGeometryInterface::computeTransportVectorsAcrossHalfedge() {
+  MeshView view(mesh);
+  requireTriangular(view, "transportVectorsAcrossHalfedge");
   halfedgeVectorsInFaceQ.ensureHave();
   transportVectorsAcrossHalfedge = HalfedgeData<Vector2>(mesh, Vector2::undefined());
-  transportAcrossHalfedgesFromFaceVectors(MeshView(mesh), halfedgeVectorsInFace.raw().data(),
+  transportAcrossHalfedgesFromFaceVectors(view, halfedgeVectorsInFace.raw().data(),
                                           transportVectorsAcrossHalfedge.raw().data());
 }
 

@@ -25,15 +25,18 @@ void finishCouplingColumns(CouplingColumns& columns) {
       if (row != c && row != previousRow) distinct++;
       previousRow = row;
     }
-    columns.outer[c + 1] = static_cast<Eigen::SparseMatrix<double>::StorageIndex>(distinct);
+    columns.outer[c + 1] = static_cast<Eigen::SparseMatrix<double>::StorageIndex>(distinct); // size for now
   }
+  // Column starts: running sums of the column sizes.
+  using StorageIndex = Eigen::SparseMatrix<double>::StorageIndex;
   size_t total = 0;
-  for (size_t c = 0; c <= n; c++) {
-    total += c == 0 ? 0 : columns.outer[c];
-    if (total > size_t(std::numeric_limits<Eigen::SparseMatrix<double>::StorageIndex>::max())) {
+  columns.outer[0] = 0;
+  for (size_t c = 1; c <= n; c++) {
+    total += columns.outer[c];
+    if (total > size_t(std::numeric_limits<StorageIndex>::max())) {
       throw std::runtime_error("sparse operator: more nonzeros than Eigen's 32-bit indices can hold");
     }
-    columns.outer[c] = static_cast<Eigen::SparseMatrix<double>::StorageIndex>(total);
+    columns.outer[c] = static_cast<StorageIndex>(total);
   }
 }
 

@@ -5,7 +5,7 @@
 #include "operators/coupling_pattern.h"
 #include "operators/edge_walks.h"
 
-#include <vector>
+#include <utility>
 
 namespace geometrycentral {
 namespace surface {

@@ -14,20 +14,13 @@
 #include "operators/face_operators.h"
 #include "operators/vertex_operators.h"
 
-#include <stdexcept>
-#include <string>
-
 namespace geometrycentral {
 namespace surface {
 
 namespace {
-// A view of the mesh for an operator; dense = raw indices needs a compressed mesh.
-MeshView operatorView(const SurfaceMesh& mesh, const char* quantity) {
-  if (!mesh.isCompressed()) throw std::runtime_error(std::string(quantity) + ": the mesh must be compressed");
-  return MeshView(mesh);
-}
+// The mesh view for a triangle-only operator; throws naming the operator on a polygon face.
 MeshView triangleOperatorView(const SurfaceMesh& mesh, const char* quantity) {
-  MeshView view = operatorView(mesh, quantity);
+  MeshView view(mesh);
   requireTriangular(view, quantity);
   return view;
 }
@@ -40,7 +33,7 @@ void IntrinsicGeometryInterface::computeCotanLaplacian() {
 }
 
 void IntrinsicGeometryInterface::computeVertexLumpedMassMatrix() {
-  MeshView view = operatorView(mesh, "vertexLumpedMassMatrix");
+  MeshView view(mesh);
   vertexDualAreasQ.ensureHave();
   diagonalMatrix(vertexDualAreas.raw().data(), view.nVertices, vertexLumpedMassMatrix);
 }
@@ -60,7 +53,7 @@ void IntrinsicGeometryInterface::computeVertexConnectionLaplacian() {
 }
 
 void IntrinsicGeometryInterface::computeFaceGalerkinMassMatrix() {
-  MeshView view = operatorView(mesh, "faceGalerkinMassMatrix");
+  MeshView view(mesh);
   faceAreasQ.ensureHave();
   diagonalMatrix(faceAreas.raw().data(), view.nFaces, faceGalerkinMassMatrix);
 }
@@ -78,7 +71,7 @@ void IntrinsicGeometryInterface::computeCrouzeixRaviartLaplacian() {
 }
 
 void IntrinsicGeometryInterface::computeCrouzeixRaviartMassMatrix() {
-  MeshView view = operatorView(mesh, "crouzeixRaviartMassMatrix");
+  MeshView view(mesh);
   faceAreasQ.ensureHave();
   assembleCrouzeixRaviartMassMatrix(view, faceAreas.raw().data(), crouzeixRaviartMassMatrix);
 }

@@ -40,17 +40,21 @@ Eigen::SparseMatrix<Scalar> assemblePerFace(const MeshView& m, const Vector3* po
   return matrix;
 }
 
-// Writes block(i, j) at (rowIndex[i], colIndex[j]), column by column; returns the end of the slice.
+// Writes block(i, j) at (rowIndex[i], colIndex[j]), column by column.
 template <typename Scalar, typename Block>
-Eigen::Triplet<Scalar>* writeBlock(Eigen::Triplet<Scalar>* out, const std::vector<size_t>& rowIndex,
-                                   const std::vector<size_t>& colIndex, const Block& block) {
+void writeBlock(Eigen::Triplet<Scalar>* out, const std::vector<size_t>& rowIndex, const std::vector<size_t>& colIndex,
+                const Block& block) {
   for (Eigen::Index j = 0; j < block.cols(); j++) {
     for (Eigen::Index i = 0; i < block.rows(); i++) {
       *out++ = Eigen::Triplet<Scalar>(rowIndex[i], colIndex[j], block(i, j));
     }
   }
-  return out;
 }
+
+// Triplets per face for the usual block shapes: d×d, 3×d (or d×3), d (a diagonal).
+inline size_t squareOfDegree(size_t degree) { return degree * degree; }
+inline size_t threeTimesDegree(size_t degree) { return 3 * degree; }
+inline size_t degreeItself(size_t degree) { return degree; }
 
 } // namespace surface
 } // namespace geometrycentral

@@ -59,8 +59,7 @@ Eigen::Matrix<double, 3, 2> vertexBasisInFacePlane(const Eigen::Vector3d& faceNo
 
 namespace {
 
-size_t squareOfDegree(size_t degree) { return degree * degree; }
-size_t threeTimesDegree(size_t degree) { return 3 * degree; }
+// The connection Laplacian writes each d×d block entry and its conjugate transpose.
 size_t twiceSquareOfDegree(size_t degree) { return 2 * degree * degree; }
 
 } // namespace

@@ -120,14 +120,12 @@ Eigen::MatrixXd virtualRefinementMass(const Eigen::MatrixXd& X, const Eigen::Vec
 
 namespace {
 
+// The weights of face f, corner by corner.
 Eigen::VectorXd faceWeights(const PolygonFace& face, const double* weights) {
   Eigen::VectorXd w(face.degree());
   for (size_t i = 0; i < face.degree(); i++) w[i] = weights[face.halfedges[i]];
   return w;
 }
-
-size_t squareOfDegree(size_t degree) { return degree * degree; }
-size_t degreeItself(size_t degree) { return degree; }
 
 } // namespace
 

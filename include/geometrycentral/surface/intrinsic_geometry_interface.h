@@ -87,7 +87,7 @@ public:
 
   // ---- DEC operators (computed together by requireDECOperators()).
   // hodge0 = diag(A*), hodge1 = diag(w_e), hodge2 = diag(1/A_f), their inverses; d0 (E×V): +1 at
-  // the tip, −1 at the tail of e.halfedge(); d1 (F×E): ±1 by whether the side is e.halfedge().
+  // the tip, −1 at the tail of e.halfedge(); d1 (F×E): ±1 by whether the side runs along e.halfedge().
   RealSparse hodge0, hodge0Inverse, hodge1, hodge1Inverse, hodge2, hodge2Inverse, d0, d1;
 
 protected:
