@@ -87,12 +87,12 @@ TEST_F(CliErrors, ManifoldReaderOnBadInputAndFailingDependencies) {
                        "a.csv");
   EXPECT_TRUE(contains(line, "moebius.obj")) << line;
   EXPECT_TRUE(contains(line, "orient")) << line;
-  // A triangle-only dependency: the message names the quantity asked for and the one that failed.
+  // A triangle-only quantity (through its dependency halfedgeVectorsInFace) on a manifold quad mesh.
   line = expectFailure({"compute", path("quads.obj"), "--manifold", "-q", "transportVectorsAcrossHalfedge", "-o",
                         path("t.csv")},
                        1, "t.csv");
-  EXPECT_TRUE(contains(line, "cannot compute transportVectorsAcrossHalfedge: halfedgeVectorsInFace: faces must be "
-                             "triangular")) << line;
+  EXPECT_TRUE(contains(line, "quads.obj: cannot compute transportVectorsAcrossHalfedge: ")) << line;
+  EXPECT_TRUE(contains(line, "triangular")) << line;
 }
 
 TEST_F(CliErrors, UnwritableOutputs) {

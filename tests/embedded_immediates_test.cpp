@@ -15,7 +15,7 @@ using namespace meshq_test;
 
 namespace {
 
-// A triangle fan and a quad sharing an edge, plus a pentagon: mixed degrees.
+// Two triangles and two quads: mixed degrees.
 TestMesh mixedDegrees() {
   TestMesh m;
   m.positions = {{0, 0, 0}, {1, 0, 0.1}, {1, 1, 0}, {0, 1, 0.2}, {2, 0.5, 0.3}, {2, 1.5, -0.1}, {0.5, 2, 0.4}};
@@ -30,8 +30,6 @@ std::vector<std::pair<std::string, TestMesh>> meshes() {
           {"moebius", mobiusStrip(10, 2)},   {"fan", nonManifoldFan(3)},
           {"bowtie", bowtie()},              {"flipped tet", flippedFaceTet()}};
 }
-
-bool isTriangle(Face f) { return f.isTriangle(); }
 
 bool allFacesTriangles(Vertex v) {
   for (Face f : v.adjacentFaces()) {
@@ -98,10 +96,10 @@ TEST(ExtrinsicImmediates, EqualTheCachedQuantities) {
       }
       for (Face f : mesh.faces()) {
         EXPECT_EQ(g.faceNormal(f), g.faceNormals[f]);
-        if (isTriangle(f)) EXPECT_EQ(g.faceArea(f), g.faceAreas[f]);
+        if (f.isTriangle()) EXPECT_EQ(g.faceArea(f), g.faceAreas[f]);
       }
       for (Corner c : mesh.corners()) {
-        if (isTriangle(c.face())) EXPECT_EQ(g.cornerAngle(c), g.cornerAngles[c]);
+        if (c.face().isTriangle()) EXPECT_EQ(g.cornerAngle(c), g.cornerAngles[c]);
       }
       for (Halfedge h : mesh.halfedges()) {
         EXPECT_EQ(g.halfedgeVector(h), g.inputVertexPositions[h.tipVertex()] - g.inputVertexPositions[h.tailVertex()]);
@@ -143,7 +141,7 @@ TEST(ExtrinsicImmediates, TriangleOnlyMethodsThrowOnPolygonsNamingTheMethod) {
               "halfedgeCotanWeight: faces must be triangular (face 2 has degree 4)");
     EXPECT_EQ(thrownMessage([&] { g.edgeCotanWeight(quad.halfedge().edge()); }),
               "edgeCotanWeight: faces must be triangular (face 2 has degree 4)");
-    Vertex v5 = s.mesh->vertex(5); // interior to quads only
+    Vertex v5 = s.mesh->vertex(5); // a boundary vertex of two quads
     EXPECT_NE(thrownMessage([&] { g.vertexDualArea(v5); }), "");
     EXPECT_NE(thrownMessage([&] { g.vertexMinPrincipalCurvature(v5); }), "");
     // The polygon-ready immediates work everywhere.

@@ -210,7 +210,7 @@ TEST(OperatorsAssembly, ResultsAreBitwiseIdenticalForAnyThreadCount) {
   EXPECT_TRUE(bitwiseEqual(std::get<4>(serial), std::get<4>(parallel)));
 }
 
-TEST(OperatorsAssembly, CouplingPatternSumsDuplicatesLikeSetFromTriplets) {
+TEST(OperatorsAssembly, CoupledAssemblySumsDuplicatesLikeSetFromTriplets) {
   // Couplings that repeat (multi-edges), run both ways, sit on the diagonal (a == b) or are absent;
   // column 4 has no coupling at all and still stores its diagonal.
   const size_t n = 6;

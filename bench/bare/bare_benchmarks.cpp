@@ -6,6 +6,7 @@
 #include "bench_support.h"
 #include "quantity_cases.h"
 
+#include <map>
 #include <memory>
 
 namespace bench {
@@ -37,13 +38,25 @@ void benchBareQuantity(benchmark::State& state, const std::string& meshName, con
   for (auto _ : state) {
     timeIteration(state, [&] { result = kernel(mesh, inputs); });
   }
-  try {
-    BenchMesh& benchmarkMesh = benchMesh(meshName);
-    VertexPositionGeometry geometry(benchmarkMesh.mesh(true), benchmarkMesh.positions(true));
-    quantityCase(caseName).require(geometry);
-    state.counters["relDiffToMeshq"] = relativeDifferenceToMeshq(caseName, geometry, mesh, result);
-  } catch (const std::exception& e) {
-    state.SetLabel(std::string("meshq: ") + e.what()); // e.g. not implemented yet
+  // Checked once per case and mesh (not per repetition).
+  static std::map<std::string, std::string> checked; // case/mesh -> "" or meshq's error
+  static std::map<std::string, double> difference;
+  const std::string key = caseName + "/" + meshName;
+  if (!checked.count(key)) {
+    try {
+      BenchMesh& benchmarkMesh = benchMesh(meshName);
+      VertexPositionGeometry geometry(benchmarkMesh.mesh(true), benchmarkMesh.positions(true));
+      quantityCase(caseName).require(geometry);
+      difference[key] = relativeDifferenceToMeshq(caseName, geometry, mesh, result);
+      checked[key] = "";
+    } catch (const std::exception& e) {
+      checked[key] = std::string("meshq: ") + e.what();
+    }
+  }
+  if (checked[key].empty()) {
+    state.counters["relDiffToMeshq"] = difference[key];
+  } else {
+    state.SetLabel(checked[key]);
   }
 }
 

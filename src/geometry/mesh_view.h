@@ -33,7 +33,8 @@ struct MeshView {
         implicitTwin(mesh.usesImplicitTwin()), allTriangles(mesh.nInteriorHalfedges() == 3 * mesh.nFaces()) {}
 
   size_t tail(size_t h) const { return heVertex[h]; }
-  size_t tip(size_t h) const { return heVertex[heNext[h]]; }
+  // On a manifold mesh the twin's tail (h ^ 1 sits beside h in memory) saves a dependent load.
+  size_t tip(size_t h) const { return implicitTwin ? heVertex[h ^ 1] : heVertex[heNext[h]]; }
   size_t edge(size_t h) const { return implicitTwin ? h >> 1 : heEdge[h]; }
   size_t twin(size_t h) const { return implicitTwin ? h ^ 1 : heSibling[h]; }
   size_t edgeHalfedge(size_t e) const { return implicitTwin ? 2 * e : eHalfedge[e]; }
