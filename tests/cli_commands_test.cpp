@@ -377,18 +377,22 @@ TEST(CliHelp, QuietSilencesStatusLinesButNotResults) {
   EXPECT_NE(info.out.find("surface report"), std::string::npos);
 }
 
-// With stderr on a terminal, a step longer than a second shows a progress line ending in
-// "done in <t> s"; a step under a second shows none. (With stderr redirected, as in every other test,
-// stderr stays empty.) The built-in torus at resolution 600 (720 000 vertices) takes about 1-2 s
-// to generate on the development machine; the check adapts to the time the report measured.
-TEST(CliHelp, ProgressLinesOnlyOnATerminalAndOnlyForLongSteps) {
+// Runs `meshq --resolution 16` with stderr on a pseudo-terminal and MESHQ_PROGRESS_DELAY set;
+// returns what the terminal received.
+std::string builtinReportOnTerminal(const std::string& progressDelay) {
   int master = -1, slave = -1;
-  ASSERT_EQ(openpty(&master, &slave, nullptr, nullptr, nullptr), 0);
+  if (openpty(&master, &slave, nullptr, nullptr, nullptr) != 0) throw std::runtime_error("openpty failed");
   TempDir dir;
   std::string report = dir.path("report.txt");
-  std::string program = MESHQ_CLI_PATH;
-  std::string resolutionFlag = "--resolution", resolution = "600";
+  std::string program = MESHQ_CLI_PATH, resolutionFlag = "--resolution", resolution = "16";
   std::vector<char*> argv{program.data(), resolutionFlag.data(), resolution.data(), nullptr};
+  std::vector<std::string> environment = {"MESHQ_PROGRESS_DELAY=" + progressDelay};
+  for (char** e = environ; *e; e++) {
+    if (std::string(*e).rfind("MESHQ_PROGRESS_DELAY=", 0) != 0) environment.push_back(*e);
+  }
+  std::vector<char*> envp;
+  for (std::string& e : environment) envp.push_back(e.data());
+  envp.push_back(nullptr);
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, report.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
@@ -396,34 +400,41 @@ TEST(CliHelp, ProgressLinesOnlyOnATerminalAndOnlyForLongSteps) {
   posix_spawn_file_actions_addclose(&actions, master);
   posix_spawn_file_actions_addclose(&actions, slave);
   pid_t pid;
-  ASSERT_EQ(posix_spawn(&pid, program.c_str(), &actions, nullptr, argv.data(), environ), 0);
+  int spawned = posix_spawn(&pid, program.c_str(), &actions, nullptr, argv.data(), envp.data());
   posix_spawn_file_actions_destroy(&actions);
   close(slave);
+  if (spawned != 0) throw std::runtime_error("cannot run " + program);
   std::string terminal;
   char buffer[256];
   for (;;) {
     ssize_t n = read(master, buffer, sizeof buffer);
     if (n > 0) {
       terminal.append(buffer, size_t(n));
-    } else if (n < 0 && errno == EINTR) {
-      continue;
-    } else {
+    } else if (!(n < 0 && errno == EINTR)) {
       break; // EIO once the child has closed the terminal
     }
   }
   close(master);
   int status = 0;
   waitpid(pid, &status, 0);
-  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  EXPECT_NE(readFile(report).find("surface report"), std::string::npos);
+  return terminal;
+}
 
-  std::string out = readFile(report);
-  std::string timing = reportLine(out, "generate torus");
-  double seconds = numbersIn(timing)[0] * (timing.find(" ms") != std::string::npos ? 1e-3 : 1.);
-  bool progressShown = terminal.find("meshq: generate torus ... done in") != std::string::npos;
-  if (seconds > 1.3) EXPECT_TRUE(progressShown) << "step took " << seconds << " s; terminal: " << terminal;
-  if (seconds < 0.8) EXPECT_FALSE(progressShown) << "step took " << seconds << " s; terminal: " << terminal;
-  // Whatever appears is a progress line, never an error.
-  EXPECT_EQ(terminal.find("error"), std::string::npos) << terminal;
+// Progress lines appear only on a terminal, for steps running longer than the delay (1 s by
+// default; MESHQ_PROGRESS_DELAY=0 shows every step), each finished with "done in <t> s".
+TEST(CliHelp, ProgressLinesOnlyOnATerminalForStepsLongerThanTheDelay) {
+  std::string every = builtinReportOnTerminal("0");
+  for (const char* step : {"generate torus", "faceAreas", "vertexGaussianCurvatures", "vertexMeanCurvatures"}) {
+    EXPECT_NE(every.find("meshq: " + std::string(step) + " ... done in"), std::string::npos) << step << ": " << every;
+  }
+  EXPECT_EQ(builtinReportOnTerminal("100"), ""); // no step of this small report takes 100 s
+  // Not a terminal: nothing on stderr, whatever the delay.
+  setenv("MESHQ_PROGRESS_DELAY", "0", 1);
+  CliResult r = runCli({"--resolution", "16"});
+  unsetenv("MESHQ_PROGRESS_DELAY");
+  EXPECT_TRUE(succeeded(r));
 }
 
 } // namespace

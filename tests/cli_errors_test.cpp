@@ -137,7 +137,7 @@ TEST_F(CliErrors, RenderNeedsAScalarOnVerticesOrFacesAndAPngName) {
   EXPECT_TRUE(contains(line, "per-edge")) << line;
   line = expectFailure({"render", path("tet.obj"), "-q", "faceAreas", "-o", path("a.jpg")}, 2, "a.jpg");
   EXPECT_TRUE(contains(line, "a.jpg")) << line;
-  for (const char* size : {"10x10", "800", "axb", "800x600x3", "9000x100"}) {
+  for (const char* size : {"10x10", "800", "axb", "800x600x3", "5000x100", "-800x600"}) {
     line = expectFailure({"render", path("tet.obj"), "-q", "faceAreas", "-o", path("a.png"), "--size", size}, 2,
                          "a.png");
     EXPECT_TRUE(contains(line, "--size")) << line;

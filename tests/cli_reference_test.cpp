@@ -153,7 +153,7 @@ TEST_P(CliReference, SparseOperatorsMatchEntryByEntry) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(FullDumps, CliReference,
+INSTANTIATE_TEST_SUITE_P(CliFullDumps, CliReference,
                          ::testing::Values(Case{"tet.obj", "general"}, Case{"tet.obj", "manifold"},
                                            Case{"cat_head.obj", "general"}, Case{"cat_head.obj", "manifold"},
                                            Case{"dodecahedron_poly.obj", "general"},

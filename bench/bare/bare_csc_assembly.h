@@ -38,11 +38,20 @@ BareCsc<T> assembleColumns(int rows, int cols, Count count, Fill fill) {
   return A;
 }
 
-// diag(d).
+// diag(d): one entry per column, written directly.
 template <typename T, typename Diagonal>
 BareCsc<T> assembleDiagonal(int n, Diagonal d) {
-  return assembleColumns<T>(
-      n, n, [](int) { return 1; }, [&](int c, auto emit) { emit(c, d(c)); });
+  BareCsc<T> A;
+  A.rows = A.cols = n;
+  A.outer.resize(n + 1);
+  A.inner.resize(n);
+  A.values.resize(n);
+  for (int c = 0; c < n; c++) {
+    A.outer[c] = A.inner[c] = c;
+    A.values[c] = d(c);
+  }
+  A.outer[n] = n;
+  return A;
 }
 
 // Calls visit(h) for each halfedge h leaving v (h ← twin(h).next, exterior ones included).

@@ -20,8 +20,8 @@ namespace {
 void parseSize(const std::string& text, int& width, int& height) {
   char x = 0, extra = 0;
   if (std::sscanf(text.c_str(), "%d%c%d%c", &width, &x, &height, &extra) != 3 || (x != 'x' && x != 'X') ||
-      width < 16 || height < 16 || width > 8192 || height > 8192) {
-    throw UsageError("--size " + text + ": expected WIDTHxHEIGHT with 16 to 8192 pixels each, e.g. 800x600");
+      width < 16 || height < 16 || width > 4096 || height > 4096) {
+    throw UsageError("--size " + text + ": expected WIDTHxHEIGHT with 16 to 4096 pixels each, e.g. 800x600");
   }
 }
 
@@ -39,7 +39,7 @@ int runCommandLine(int argc, char** argv) {
   app.add_flag("--quiet", quiet, "no progress lines and no status messages (errors are still printed)");
   TorusParameters torus;
   app.add_option("--resolution", torus.tubeSegments, "built-in torus: segments around the tube (2x around the axis)")
-      ->check(CLI::Range(3, 2048))
+      ->check(CLI::Range(3, 1024))
       ->capture_default_str();
 
   std::string meshPath;

@@ -116,7 +116,8 @@ void writeJson(const ExportInput& input, const std::vector<ComputedQuantity>& qu
   Json all = Json::object();
   for (const ComputedQuantity& q : quantities) all[q.info->name] = quantityJson(q);
   json["quantities"] = all;
-  out << json.dump(2) << '\n';
+  // Invalid UTF-8 (e.g. in a file name) is replaced rather than thrown on.
+  out << json.dump(2, ' ', false, Json::error_handler_t::replace) << '\n';
 }
 
 } // namespace

@@ -52,7 +52,5 @@ std::string columnName(const std::string& quantity, const std::string& suffix) {
   return suffix.empty() ? quantity : quantity + "_" + suffix;
 }
 
-bool isMatrix(ValueType type) { return type == ValueType::RealMatrix || type == ValueType::ComplexMatrix; }
-
 } // namespace cli
 } // namespace meshq

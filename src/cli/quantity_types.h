@@ -30,8 +30,6 @@ std::vector<size_t> valueShape(ValueType type);
 // name, or name_suffix.
 std::string columnName(const std::string& quantity, const std::string& suffix);
 
-bool isMatrix(ValueType type);
-
 struct QuantityValues {
   // Per-element quantities (a scalar quantity is one element): nElements × nComponents values in
   // dense element order. Index quantities are stored as doubles, INVALID_IND as NaN.

@@ -124,10 +124,11 @@ Fragments rasterize(const TriangleSoup& soup, const Camera& camera, int width, i
     // Lengths of the sides opposite each corner, for distances to the sides.
     const double sideLength[3] = {std::hypot(s2.x - s1.x, s2.y - s1.y), std::hypot(s0.x - s2.x, s0.y - s2.y),
                                   std::hypot(s1.x - s0.x, s1.y - s0.y)};
-    int xBegin = std::max(0, int(std::floor(std::min({s0.x, s1.x, s2.x}))));
-    int xEnd = std::min(width - 1, int(std::ceil(std::max({s0.x, s1.x, s2.x}))));
-    int yBegin = std::max(0, int(std::floor(std::min({s0.y, s1.y, s2.y}))));
-    int yEnd = std::min(height - 1, int(std::ceil(std::max({s0.y, s1.y, s2.y}))));
+    // The sample rectangle covering the triangle, clipped in floating point before any conversion.
+    int xBegin = int(std::max(0., std::floor(std::min({s0.x, s1.x, s2.x}))));
+    int xEnd = int(std::min(double(width - 1), std::ceil(std::max({s0.x, s1.x, s2.x}))));
+    int yBegin = int(std::max(0., std::floor(std::min({s0.y, s1.y, s2.y}))));
+    int yEnd = int(std::min(double(height - 1), std::ceil(std::max({s0.y, s1.y, s2.y}))));
     for (int y = yBegin; y <= yEnd; y++) {
       for (int x = xBegin; x <= xEnd; x++) {
         double px = x + 0.5, py = y + 0.5;

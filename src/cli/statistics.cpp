@@ -7,6 +7,9 @@
 namespace meshq {
 namespace cli {
 
+namespace {
+
+// The q-quantile of sorted values.
 double quantileOfSorted(const std::vector<double>& sorted, double q) {
   if (sorted.empty()) return std::numeric_limits<double>::quiet_NaN();
   double position = q * double(sorted.size() - 1);
@@ -15,6 +18,8 @@ double quantileOfSorted(const std::vector<double>& sorted, double q) {
   double t = position - double(below);
   return sorted[below] + t * (sorted[above] - sorted[below]);
 }
+
+} // namespace
 
 Summary summarize(const std::vector<double>& values, size_t offset, size_t stride) {
   Summary s;

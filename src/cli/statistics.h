@@ -18,12 +18,9 @@ struct Summary {
   double percentile2, median, percentile98;
 };
 
-// Statistics of values[offset], values[offset + stride], ... (n values).
+// Statistics of values[offset], values[offset + stride], .... Percentiles interpolate linearly
+// between order statistics (NumPy's default "linear" method): the q-quantile sits at q (n − 1).
 Summary summarize(const std::vector<double>& values, size_t offset = 0, size_t stride = 1);
-
-// The q-quantile (q in [0, 1]) of sorted values, interpolating linearly between order statistics
-// (NumPy's default "linear" method): position q (n − 1).
-double quantileOfSorted(const std::vector<double>& sorted, double q);
 
 } // namespace cli
 } // namespace meshq

@@ -2,6 +2,7 @@
 
 #include <condition_variable>
 #include <cstdio>
+#include <cstdlib>
 #include <mutex>
 #include <thread>
 #include <unistd.h>
@@ -19,11 +20,12 @@ std::string formatDuration(double seconds) {
   return text;
 }
 
-// A watcher thread: silent for the first second, then "meshq: <label> ... 2.5 s" rewritten in place
+// A watcher thread: silent for `delay` seconds, then "meshq: <label> ... 2.5 s" rewritten in place
 // four times a second; on completion the line is finished with the final time.
 class StepTimer::ProgressLine {
 public:
-  explicit ProgressLine(const std::string& label) : label(label), watcher([this]() { watch(); }) {}
+  ProgressLine(const std::string& label, double delay)
+      : label(label), delay(delay), watcher([this]() { watch(); }) {}
   ~ProgressLine() {
     {
       std::lock_guard<std::mutex> lock(mutex);
@@ -37,7 +39,7 @@ private:
   void watch() {
     auto start = std::chrono::steady_clock::now();
     std::unique_lock<std::mutex> lock(mutex);
-    if (wake.wait_for(lock, std::chrono::seconds(1), [this]() { return finished; })) return;
+    if (wake.wait_for(lock, std::chrono::duration<double>(delay), [this]() { return finished; })) return;
     for (;;) {
       double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       std::fprintf(stderr, "\rmeshq: %s ... %.1f s\033[K", label.c_str(), elapsed);
@@ -52,17 +54,31 @@ private:
   }
 
   std::string label;
+  double delay;
   std::mutex mutex;
   std::condition_variable wake;
   bool finished = false;
   std::thread watcher; // last: starts after the members it uses exist
 };
 
-StepTimer::StepTimer(bool showProgress) : progressEnabled(showProgress && isatty(STDERR_FILENO)) {}
+namespace {
+
+double progressDelayFromEnvironment() {
+  const char* text = std::getenv("MESHQ_PROGRESS_DELAY");
+  if (!text) return 1.;
+  char* end = nullptr;
+  double seconds = std::strtod(text, &end);
+  return end != text && seconds >= 0. ? seconds : 1.;
+}
+
+} // namespace
+
+StepTimer::StepTimer(bool showProgress)
+    : progressEnabled(showProgress && isatty(STDERR_FILENO)), progressDelay(progressDelayFromEnvironment()) {}
 
 StepTimer::Scope::Scope(StepTimer& timer_, const std::string& label_)
     : timer(timer_), label(label_), start(std::chrono::steady_clock::now()),
-      progress(timer_.progressEnabled ? std::make_unique<ProgressLine>(label_) : nullptr) {}
+      progress(timer_.progressEnabled ? std::make_unique<ProgressLine>(label_, timer_.progressDelay) : nullptr) {}
 
 StepTimer::Scope::~Scope() {
   progress.reset(); // finishes the progress line first

@@ -1,6 +1,7 @@
 #pragma once
 // Runs the steps of a command, records how long each took, and — when stderr is a terminal and the
-// tool is not --quiet — shows a progress line for any step that runs longer than a second.
+// tool is not --quiet — shows a progress line for any step that runs longer than a second (the
+// delay can be changed with the environment variable MESHQ_PROGRESS_DELAY, in seconds).
 
 #include <chrono>
 #include <memory>
@@ -26,6 +27,7 @@ public:
 private:
   class ProgressLine;
   bool progressEnabled;
+  double progressDelay; // seconds
   std::vector<std::pair<std::string, double>> recorded;
 
   struct Scope {
