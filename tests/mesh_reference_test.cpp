@@ -46,6 +46,28 @@ std::unique_ptr<SurfaceMesh> build(const SimplePolygonMesh& soup, bool manifold)
   return std::unique_ptr<SurfaceMesh>(new SurfaceMesh(soup.polygons));
 }
 
+// Calls check(mesh, ref) for every mesh and mode that has a dump of this kind; where the
+// reference failed to build the mesh, meshq must refuse it too.
+template <typename Check>
+void forEachReferenceDump(const std::vector<std::string>& meshes, const std::string& kind, Check check) {
+  for (const std::string& name : meshes) {
+    SimplePolygonMesh soup = loadSoup(name);
+    for (bool manifold : {false, true}) {
+      std::string path = referenceDumpPath(name, manifold ? "manifold" : "general", kind);
+      if (!fileExists(path)) continue;
+      SCOPED_TRACE(path);
+      ReferenceDump ref = loadReferenceDump(path);
+      if (!ref.loadError.empty()) {
+        EXPECT_THROW(build(soup, manifold), std::runtime_error);
+        continue;
+      }
+      std::unique_ptr<SurfaceMesh> mesh = build(soup, manifold);
+      mesh->validateConnectivity();
+      check(*mesh, ref, name);
+    }
+  }
+}
+
 void checkCountsAgainst(SurfaceMesh& mesh, const ReferenceDump& ref, const std::string& what) {
   SCOPED_TRACE(what);
   EXPECT_EQ((long long)mesh.nVertices(), ref.count("nVertices"));
@@ -126,43 +148,15 @@ void checkConnectivityAgainst(SurfaceMesh& mesh, const ReferenceDump& ref) {
 
 TEST(MeshReference, EnumerationMatchesOnFullDumps) {
   MESHQ_REQUIRE_SHARED_MESHES();
-  for (const std::string& name : kFullDumpMeshes) {
-    SimplePolygonMesh soup = loadSoup(name);
-    for (bool manifold : {false, true}) {
-      std::string path = referenceDumpPath(name, manifold ? "manifold" : "general", "full");
-      if (!fileExists(path)) continue;
-      SCOPED_TRACE(path);
-      ReferenceDump ref = loadReferenceDump(path);
-      if (!ref.loadError.empty()) {
-        EXPECT_THROW(build(soup, manifold), std::runtime_error);
-        continue;
-      }
-      std::unique_ptr<SurfaceMesh> mesh = build(soup, manifold);
-      mesh->validateConnectivity();
-      checkCountsAgainst(*mesh, ref, name);
-      checkConnectivityAgainst(*mesh, ref);
-    }
-  }
+  forEachReferenceDump(kFullDumpMeshes, "full", [](SurfaceMesh& mesh, const ReferenceDump& ref, const std::string& name) {
+    checkCountsAgainst(mesh, ref, name);
+    checkConnectivityAgainst(mesh, ref);
+  });
 }
 
 TEST(MeshReference, CountsMatchOnEveryMesh) {
   MESHQ_REQUIRE_SHARED_MESHES();
-  for (const std::string& name : kAllMeshes) {
-    SimplePolygonMesh soup = loadSoup(name);
-    for (bool manifold : {false, true}) {
-      std::string path = referenceDumpPath(name, manifold ? "manifold" : "general", "summary");
-      if (!fileExists(path)) continue;
-      SCOPED_TRACE(path);
-      ReferenceDump ref = loadReferenceDump(path);
-      if (!ref.loadError.empty()) {
-        EXPECT_THROW(build(soup, manifold), std::runtime_error);
-        continue;
-      }
-      std::unique_ptr<SurfaceMesh> mesh = build(soup, manifold);
-      mesh->validateConnectivity();
-      checkCountsAgainst(*mesh, ref, name);
-    }
-  }
+  forEachReferenceDump(kAllMeshes, "summary", checkCountsAgainst);
 }
 
 TEST(MeshReference, KnownTopologyOfRealMeshes) {
@@ -224,39 +218,30 @@ void expectSummary(const ReferenceDump& ref, const std::string& name, const std:
 
 TEST(MeshReference, ConnectivitySummariesMatchOnEveryMesh) {
   MESHQ_REQUIRE_SHARED_MESHES();
-  for (const std::string& name : kAllMeshes) {
-    SimplePolygonMesh soup = loadSoup(name);
-    for (bool manifold : {false, true}) {
-      std::string path = referenceDumpPath(name, manifold ? "manifold" : "general", "summary");
-      if (!fileExists(path)) continue;
-      ReferenceDump ref = loadReferenceDump(path);
-      if (!ref.loadError.empty()) continue;
-      SCOPED_TRACE(path);
-      std::unique_ptr<SurfaceMesh> mesh = build(soup, manifold);
-      std::vector<std::vector<double>> he, v, e, f, bl, vflags, eflags;
-      for (Halfedge h : mesh->halfedges()) {
-        he.push_back({double(h.next().getIndex()), double(h.twin().getIndex()), double(h.sibling().getIndex()),
-                      double(h.vertex().getIndex()), double(h.edge().getIndex()), double(h.face().getIndex()),
-                      double(h.orientation()), double(h.isInterior())});
-      }
-      for (Vertex x : mesh->vertices()) {
-        v.push_back({double(x.halfedge().getIndex())});
-        vflags.push_back({double(x.isManifold()), double(x.isManifoldAndOriented()), double(x.isBoundary()),
-                          double(x.degree()), double(x.faceDegree())});
-      }
-      for (Edge x : mesh->edges()) {
-        e.push_back({double(x.halfedge().getIndex())});
-        eflags.push_back({double(x.isManifold()), double(x.isOriented()), double(x.isBoundary())});
-      }
-      for (Face x : mesh->faces()) f.push_back({double(x.halfedge().getIndex())});
-      for (BoundaryLoop x : mesh->boundaryLoops()) bl.push_back({double(x.halfedge().getIndex())});
-      expectSummary(ref, "conn.halfedge", he, 8);
-      expectSummary(ref, "conn.vertex", v, 1);
-      expectSummary(ref, "conn.edge", e, 1);
-      expectSummary(ref, "conn.face", f, 1);
-      expectSummary(ref, "conn.boundaryLoop", bl, 1);
-      expectSummary(ref, "conn.vertexFlags", vflags, 5);
-      expectSummary(ref, "conn.edgeFlags", eflags, 3);
+  forEachReferenceDump(kAllMeshes, "summary", [](SurfaceMesh& mesh, const ReferenceDump& ref, const std::string&) {
+    std::vector<std::vector<double>> he, v, e, f, bl, vflags, eflags;
+    for (Halfedge h : mesh.halfedges()) {
+      he.push_back({double(h.next().getIndex()), double(h.twin().getIndex()), double(h.sibling().getIndex()),
+                    double(h.vertex().getIndex()), double(h.edge().getIndex()), double(h.face().getIndex()),
+                    double(h.orientation()), double(h.isInterior())});
     }
-  }
+    for (Vertex x : mesh.vertices()) {
+      v.push_back({double(x.halfedge().getIndex())});
+      vflags.push_back({double(x.isManifold()), double(x.isManifoldAndOriented()), double(x.isBoundary()),
+                        double(x.degree()), double(x.faceDegree())});
+    }
+    for (Edge x : mesh.edges()) {
+      e.push_back({double(x.halfedge().getIndex())});
+      eflags.push_back({double(x.isManifold()), double(x.isOriented()), double(x.isBoundary())});
+    }
+    for (Face x : mesh.faces()) f.push_back({double(x.halfedge().getIndex())});
+    for (BoundaryLoop x : mesh.boundaryLoops()) bl.push_back({double(x.halfedge().getIndex())});
+    expectSummary(ref, "conn.halfedge", he, 8);
+    expectSummary(ref, "conn.vertex", v, 1);
+    expectSummary(ref, "conn.edge", e, 1);
+    expectSummary(ref, "conn.face", f, 1);
+    expectSummary(ref, "conn.boundaryLoop", bl, 1);
+    expectSummary(ref, "conn.vertexFlags", vflags, 5);
+    expectSummary(ref, "conn.edgeFlags", eflags, 3);
+  });
 }
