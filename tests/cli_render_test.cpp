@@ -248,6 +248,16 @@ TEST_F(CliRender, NoFiniteValueAtAllGivesAGreyPicture) {
   EXPECT_EQ(p.at(bar.x, (bar.top + bar.bottom) / 2), (std::array<int, 3>{128, 128, 128}));
 }
 
+TEST_F(CliRender, TheSmallestAndAWidePictureHaveTheirSize) {
+  for (const char* size : {"64x64", "1200x200"}) {
+    ASSERT_TRUE(succeeded(render("sphere.obj", meshq_test::icosphere(1), "vertexIndices", "s.png", {"--size", size,
+                                                                                                 "--quiet"})));
+    Picture p = decodePng(dir.path("s.png"));
+    EXPECT_EQ(std::to_string(p.width) + "x" + std::to_string(p.height), size);
+    EXPECT_GT(distinctColours(p), 20u);
+  }
+}
+
 TEST_F(CliRender, DeterministicAndTheViewChangesThePicture) {
   TestMesh mesh = meshq_test::torus(2., 0.7, 24, 12);
   ASSERT_TRUE(succeeded(render("t.obj", mesh, "vertexIndices", "a.png", {"--quiet"})));

@@ -20,8 +20,8 @@ namespace {
 void parseSize(const std::string& text, int& width, int& height) {
   char x = 0, extra = 0;
   if (std::sscanf(text.c_str(), "%d%c%d%c", &width, &x, &height, &extra) != 3 || (x != 'x' && x != 'X') ||
-      width < 16 || height < 16 || width > 4096 || height > 4096) {
-    throw UsageError("--size " + text + ": expected WIDTHxHEIGHT with 16 to 4096 pixels each, e.g. 800x600");
+      width < 64 || height < 64 || width > 4096 || height > 4096) {
+    throw UsageError("--size " + text + ": expected WIDTHxHEIGHT with 64 to 4096 pixels each, e.g. 800x600");
   }
 }
 

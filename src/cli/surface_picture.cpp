@@ -145,13 +145,15 @@ Image renderPicture(const PictureRequest& request) {
   const int scale = std::max(1, int(std::lround(std::min(image.height / 300., image.width / 400.))));
   const int titleHeight = 2 * textHeight(scale) + 6 * scale;
   const int panelWidth = colourBarPanelWidth(request.range, scale);
+  // The surface gets what the title and the colour bar leave, at least one pixel inside the image.
+  const int viewportY = std::min(titleHeight, image.height - 1);
   const int viewportWidth = std::max(1, image.width - panelWidth);
-  const int viewportHeight = std::max(1, image.height - titleHeight);
-  paintSurface(request, image, 0, titleHeight, viewportWidth, viewportHeight);
+  const int viewportHeight = image.height - viewportY;
+  paintSurface(request, image, 0, viewportY, viewportWidth, viewportHeight);
 
   drawText(image, 4 * scale, 3 * scale, request.title, scale, kText);
   drawText(image, 4 * scale, 4 * scale + textHeight(scale), request.subtitle, std::max(1, scale / 2) , kText);
-  const int barTop = titleHeight + viewportHeight / 8;
+  const int barTop = viewportY + viewportHeight / 8;
   const int barBottom = image.height - viewportHeight / 8 - 2 * textHeight(scale);
   paintColourBar(request, image, viewportWidth, barTop, std::max(barTop + 2, barBottom), scale);
   return image;
