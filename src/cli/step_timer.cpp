@@ -38,16 +38,23 @@ public:
 private:
   void watch() {
     auto start = std::chrono::steady_clock::now();
+    auto elapsed = [start]() {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    };
+    auto done = [this, &elapsed]() {
+      std::fprintf(stderr, "\rmeshq: %s ... done in %.1f s\033[K\n", label.c_str(), elapsed());
+      std::fflush(stderr);
+    };
     std::unique_lock<std::mutex> lock(mutex);
-    if (wake.wait_for(lock, std::chrono::duration<double>(delay), [this]() { return finished; })) return;
+    if (wake.wait_for(lock, std::chrono::duration<double>(delay), [this]() { return finished; })) {
+      if (elapsed() >= delay) done(); // finished within the delay: a line only for a zero delay
+      return;
+    }
     for (;;) {
-      double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      std::fprintf(stderr, "\rmeshq: %s ... %.1f s\033[K", label.c_str(), elapsed);
+      std::fprintf(stderr, "\rmeshq: %s ... %.1f s\033[K", label.c_str(), elapsed());
       std::fflush(stderr);
       if (wake.wait_for(lock, std::chrono::milliseconds(250), [this]() { return finished; })) {
-        elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        std::fprintf(stderr, "\rmeshq: %s ... done in %.1f s\033[K\n", label.c_str(), elapsed);
-        std::fflush(stderr);
+        done();
         return;
       }
     }
