@@ -22,6 +22,8 @@ endif()
 gtest_discover_tests(meshq_tests DISCOVERY_TIMEOUT 60)
 
 # The installed package works for a separate CMake project (find_package(meshq) + meshq::meshq).
+# Not in sanitizer builds: an instrumented library cannot link into the plain consumer project.
+if(NOT MESHQ_SANITIZE)
 add_test(NAME PackageConsumer.SeedExampleBuildsAgainstInstalledPackage
   COMMAND ${CMAKE_COMMAND}
     -DMESHQ_BINARY_DIR=${PROJECT_BINARY_DIR}
@@ -30,3 +32,4 @@ add_test(NAME PackageConsumer.SeedExampleBuildsAgainstInstalledPackage
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package_consumer_work
     -DSHARED_MESH_DIR=${PROJECT_SOURCE_DIR}/../shared/meshes
     -P ${CMAKE_CURRENT_SOURCE_DIR}/package_consumer/run_consumer_test.cmake)
+endif()
