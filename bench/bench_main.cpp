@@ -1,6 +1,7 @@
 // The benchmark suite's entry point. Options of its own (before Google Benchmark's --benchmark_*):
 //   --meshes=a,b,...   mesh names (generated dir, then ../shared/meshes) or paths without ".obj"
-//   --min-time=S       timed seconds per repetition (default 0.05; at least one iteration)
+//   --iterations=N     iterations per repetition (default 1); 0: as many as --min-time needs
+//   --min-time=S       timed seconds per repetition with --iterations=0 (default 0.05)
 //   --threads=N        meshq only: setNumThreads(N) (default: OMP_NUM_THREADS or all cores)
 //   --no-bare          meshq only: leave out the bare-array baselines
 //   --generated-mesh-dir=D, --shared-mesh-dir=D
@@ -46,6 +47,8 @@ void parseOwnOptions(int& argc, char** argv) {
     };
     if (const char* v = value("--meshes=")) {
       s.meshes = splitCommas(v);
+    } else if (const char* v = value("--iterations=")) {
+      s.iterations = std::atoi(v);
     } else if (const char* v = value("--min-time=")) {
       s.minTime = std::atof(v);
     } else if (const char* v = value("--threads=")) {

@@ -15,7 +15,8 @@ struct BenchSettings {
   std::string generatedMeshDir = MESHQ_BENCH_GENERATED_MESH_DIR; // bench/generate_meshes.sh output
   std::string sharedMeshDir = MESHQ_BENCH_SHARED_MESH_DIR;       // ../shared/meshes
   std::vector<std::string> meshes{"spot_4"};
-  double minTime = 0.05;     // seconds of timed work per repetition (at least one iteration)
+  int iterations = 1;        // per repetition; 0: as many as minTime needs
+  double minTime = 0.05;     // seconds of timed work per repetition when iterations == 0
   int threads = 0;           // meshq only; 0: the library default
   bool bareBaselines = true; // meshq only: register the bare-array baselines
 };

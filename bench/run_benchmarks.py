@@ -2,7 +2,7 @@
 """Runs the benchmark suite side by side and stores the JSON results; see docs/BENCHMARKS.md.
 
     run_benchmarks.py --out DIR [--meshes spot_4] [--filter REGEX] [--repetitions 5]
-                      [--min-time 0.05] [--threads 1,2] [--allocator default|retain|both]
+                      [--iterations 1] [--min-time 0.05] [--threads 1,2] [--allocator default|retain|both]
                       [--memory-meshes spot_4,spot_5] [--build-dir build-bench] [--no-gc]
 
 For each allocator setting and each mesh, in this order so the runs interleave: meshq_bench with
@@ -38,6 +38,7 @@ def main():
     parser.add_argument("--meshes", default="spot_4")
     parser.add_argument("--filter", default=".")
     parser.add_argument("--repetitions", type=int, default=5)
+    parser.add_argument("--iterations", default="1", help="per repetition; 0: as many as --min-time needs")
     parser.add_argument("--min-time", default="0.05")
     parser.add_argument("--threads", default="1,2")
     parser.add_argument("--allocator", choices=["default", "retain", "both"], default="default")
@@ -64,7 +65,8 @@ def main():
                 for tag, binary, extra in binaries:
                     if tag.startswith("meshq") and tag != "meshq-1t":
                         extra = extra + ["--no-bare"]  # the baselines are single-threaded
-                    command = [binary, "--meshes=" + mesh, "--min-time=" + args.min_time, *extra,
+                    command = [binary, "--meshes=" + mesh, "--iterations=" + args.iterations,
+                               "--min-time=" + args.min_time, *extra,
                                "--benchmark_filter=" + args.filter,
                                "--benchmark_repetitions=%d" % args.repetitions,
                                "--benchmark_report_aggregates_only=true",
