@@ -6,11 +6,13 @@
 //          read-general, read-manifold             readSurfaceMesh / readManifoldSurfaceMesh
 // The input (parsed by the bare reader, identical for both libraries) is held throughout, so
 // "added" = peak − the resident size with only the input loaded is what the library allocates.
-// Prints one JSON object. Peak = getrusage's ru_maxrss.
+// Prints one JSON object. Peak = getrusage's ru_maxrss; for the everything steps, results_mb is
+// the size of all the quantities' buffers themselves.
 
 #include "bench_api.h"
 #include "plain_mesh_files.h"
 #include "quantity_cases.h"
+#include "quantity_members.h"
 
 #include <sys/resource.h>
 
@@ -20,6 +22,8 @@
 #include <string>
 
 namespace {
+
+using namespace bench;
 
 double peakResidentMegabytes() {
   rusage usage{};
@@ -33,6 +37,27 @@ double currentResidentMegabytes() {
     if (line.compare(0, 6, "VmRSS:") == 0) return std::stod(line.substr(6)) / 1024.;
   }
   return 0.;
+}
+
+// The bytes a quantity's result occupies: the lower bound any implementation of the API pays to
+// hold it.
+template <typename E, typename T>
+size_t resultBytes(const MeshData<E, T>& data) {
+  return data.size() * sizeof(T);
+}
+template <typename T>
+size_t resultBytes(const Eigen::SparseMatrix<T>& A) {
+  using Index = typename Eigen::SparseMatrix<T>::StorageIndex;
+  return A.nonZeros() * (sizeof(T) + sizeof(Index)) + (A.outerSize() + 1) * sizeof(Index);
+}
+size_t resultBytes(double) { return sizeof(double); }
+
+size_t allResultBytes(VertexPositionGeometry& g) {
+  size_t total = 0;
+#define ADD_RESULT_BYTES(member) total += resultBytes(g.member);
+  MESHQ_BENCH_MEMBERS(ADD_RESULT_BYTES)
+#undef ADD_RESULT_BYTES
+  return total;
 }
 
 } // namespace
@@ -81,10 +106,11 @@ int main(int argc, char** argv) try {
     std::cerr << "unknown step " << step << "\n";
     return 2;
   }
+  const double results = kind == "everything" ? allResultBytes(*geometry) / (1024. * 1024.) : 0.;
   const double peak = peakResidentMegabytes(), resident = currentResidentMegabytes();
   std::cout << "{\"implementation\": \"" << implementationName() << "\", \"step\": \"" << step << "\", \"mesh\": \""
             << path << "\", \"faces\": " << mesh->nFaces() << ", \"input_mb\": " << inputOnly
-            << ", \"peak_mb\": " << peak << ", \"resident_mb\": " << resident << ", \"added_peak_mb\": " << peak - inputOnly
+            << ", \"peak_mb\": " << peak << ", \"resident_mb\": " << resident << ", \"results_mb\": " << results << ", \"added_peak_mb\": " << peak - inputOnly
             << "}" << std::endl;
   return 0;
 } catch (const std::exception& e) {

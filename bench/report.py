@@ -39,7 +39,7 @@ def load(directory):
             except json.JSONDecodeError:
                 continue
         for b in data.get("benchmarks", []):
-            parts = b["run_name"].split("/min_time")[0].split("/")
+            parts = [p for p in b["run_name"].split("/") if ":" not in p and p != "manual_time"]
             key = ("/".join(parts[:-1]), parts[-1])
             if b.get("error_occurred"):
                 results[key][tag] = {"error": b.get("error_message", "error")}

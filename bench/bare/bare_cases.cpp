@@ -1,6 +1,7 @@
 #include "bare/bare_cases.h"
 
 #include "quantity_cases.h"
+#include "quantity_members.h"
 
 #include <Eigen/SparseCore>
 
@@ -118,25 +119,9 @@ MeshqValue meshqValue(const std::string& caseName, VertexPositionGeometry& g) {
                        &g.polygonHodge2, &g.polygonHodge2Inverse},
                       {}};
   }
-#define MEMBER(name) {#name, [](VertexPositionGeometry& geometry) { return flatten(geometry.name); }}
+#define MEMBER(name) {#name, [](VertexPositionGeometry& geometry) { return flatten(geometry.name); }},
   static const std::map<std::string, std::function<MeshqValue(VertexPositionGeometry&)>> members{
-      MEMBER(vertexIndices), MEMBER(interiorVertexIndices), MEMBER(halfedgeIndices), MEMBER(cornerIndices),
-      MEMBER(edgeIndices), MEMBER(faceIndices), MEMBER(boundaryLoopIndices), MEMBER(edgeLengths), MEMBER(faceAreas),
-      MEMBER(vertexDualAreas), MEMBER(cornerAngles), MEMBER(vertexAngleSums), MEMBER(cornerScaledAngles),
-      MEMBER(halfedgeCotanWeights), MEMBER(edgeCotanWeights), MEMBER(shapeLengthScale), MEMBER(meshLengthScale),
-      MEMBER(vertexGaussianCurvatures), MEMBER(faceGaussianCurvatures), MEMBER(halfedgeVectorsInFace),
-      MEMBER(transportVectorsAcrossHalfedge), MEMBER(halfedgeVectorsInVertex), MEMBER(transportVectorsAlongHalfedge),
-      MEMBER(cotanLaplacian), MEMBER(vertexLumpedMassMatrix), MEMBER(vertexGalerkinMassMatrix),
-      MEMBER(vertexConnectionLaplacian), MEMBER(faceGalerkinMassMatrix), MEMBER(faceConnectionLaplacian),
-      MEMBER(crouzeixRaviartLaplacian), MEMBER(crouzeixRaviartMassMatrix), MEMBER(crouzeixRaviartConnectionLaplacian),
-      MEMBER(edgeDihedralAngles), MEMBER(vertexMeanCurvatures), MEMBER(vertexMinPrincipalCurvatures),
-      MEMBER(vertexMaxPrincipalCurvatures), MEMBER(vertexPrincipalCurvatureDirections),
-      MEMBER(facePrincipalCurvatureDirections), MEMBER(faceNormals), MEMBER(vertexNormals), MEMBER(faceTangentBasis),
-      MEMBER(vertexTangentBasis), MEMBER(vertexDualMeanCurvatureNormals), MEMBER(simplePolygonLaplacian),
-      MEMBER(simplePolygonVertexGalerkinMassMatrix), MEMBER(simplePolygonVertexLumpedMassMatrix),
-      MEMBER(polygonLaplacian), MEMBER(polygonGradientMatrix), MEMBER(polygonDivergenceMatrix),
-      MEMBER(polygonVertexLumpedMassMatrix),
-  };
+      MESHQ_BENCH_MEMBERS(MEMBER)};
 #undef MEMBER
   return members.at(caseName)(g);
 }
