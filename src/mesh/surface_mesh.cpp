@@ -3,6 +3,7 @@
 #include "geometrycentral/surface/manifold_surface_mesh.h"
 #include "geometrycentral/surface/surface_mesh.h"
 
+#include "geometry/kernels/vertex_boundary_flags.h"
 #include "mesh/index_grouping.h"
 
 #include <algorithm>
@@ -377,30 +378,40 @@ std::array<Halfedge, 4> Edge::diamondBoundary() const {
 // ---- Indices
 
 namespace {
-template <typename E, typename Range>
-MeshData<E, size_t> denseIndices(SurfaceMesh& mesh, Range range) {
-  MeshData<E, size_t> out(mesh, INVALID_IND);
-  size_t i = 0;
-  for (E e : range) out[e] = i++;
+// A compressed mesh (always, until mutation lands) numbers its live elements densely in raw order,
+// so the dense index of element i is i: one write pass, no liveness test.
+template <typename E>
+MeshData<E, size_t> rawOrderIndices(SurfaceMesh& mesh) {
+  MeshData<E, size_t> out(mesh, typename MeshData<E, size_t>::Uninitialized{});
+  std::iota(out.raw().data(), out.raw().data() + out.raw().size(), size_t(0));
+  return out;
+}
+
+// Dense indices of the raw slots for which `counted(i)` holds, INVALID_IND elsewhere.
+template <typename E, typename Predicate>
+MeshData<E, size_t> indicesWhere(SurfaceMesh& mesh, Predicate counted) {
+  MeshData<E, size_t> out(mesh, typename MeshData<E, size_t>::Uninitialized{});
+  size_t* index = out.raw().data();
+  size_t next = 0;
+  for (Eigen::Index i = 0; i < out.raw().size(); i++) index[i] = counted(size_t(i)) ? next++ : INVALID_IND;
   return out;
 }
 } // namespace
 
-VertexData<size_t> SurfaceMesh::getVertexIndices() { return denseIndices<Vertex>(*this, vertices()); }
-HalfedgeData<size_t> SurfaceMesh::getHalfedgeIndices() { return denseIndices<Halfedge>(*this, halfedges()); }
-CornerData<size_t> SurfaceMesh::getCornerIndices() { return denseIndices<Corner>(*this, corners()); }
-EdgeData<size_t> SurfaceMesh::getEdgeIndices() { return denseIndices<Edge>(*this, edges()); }
-FaceData<size_t> SurfaceMesh::getFaceIndices() { return denseIndices<Face>(*this, faces()); }
-BoundaryLoopData<size_t> SurfaceMesh::getBoundaryLoopIndices() {
-  return denseIndices<BoundaryLoop>(*this, boundaryLoops());
+VertexData<size_t> SurfaceMesh::getVertexIndices() { return rawOrderIndices<Vertex>(*this); }
+HalfedgeData<size_t> SurfaceMesh::getHalfedgeIndices() { return rawOrderIndices<Halfedge>(*this); }
+EdgeData<size_t> SurfaceMesh::getEdgeIndices() { return rawOrderIndices<Edge>(*this); }
+FaceData<size_t> SurfaceMesh::getFaceIndices() { return rawOrderIndices<Face>(*this); }
+BoundaryLoopData<size_t> SurfaceMesh::getBoundaryLoopIndices() { return rawOrderIndices<BoundaryLoop>(*this); }
+// Corners are the interior halfedges.
+CornerData<size_t> SurfaceMesh::getCornerIndices() {
+  const size_t* face = heFaceArr.data();
+  const size_t nFacesHere = nFaces();
+  return indicesWhere<Corner>(*this, [&](size_t h) { return face[h] < nFacesHere; });
 }
 VertexData<size_t> SurfaceMesh::getInteriorVertexIndices() {
-  VertexData<size_t> out(*this, INVALID_IND);
-  size_t i = 0;
-  for (Vertex v : vertices()) {
-    if (!v.isBoundary()) out[v] = i++;
-  }
-  return out;
+  const std::vector<char> isBoundary = vertexBoundaryFlags(MeshView(*this));
+  return indicesWhere<Vertex>(*this, [&](size_t v) { return !isBoundary[v]; });
 }
 
 std::vector<std::vector<size_t>> SurfaceMesh::getFaceVertexList() {

@@ -1,6 +1,7 @@
 // The column structure of a coupled matrix (see coupling_pattern.h).
 
 #include "operators/coupling_pattern.h"
+#include "utilities/parallel_for.h"
 
 #include <algorithm>
 #include <limits>
@@ -14,7 +15,7 @@ void finishCouplingColumns(CouplingColumns& columns) {
   columns.outer.resize(n + 1);
   // Sort each column by row (then coupling, which fixes the summation order) and count its
   // distinct rows other than the diagonal.
-#pragma omp parallel for schedule(static)
+  MESHQ_PARALLEL_FOR(n)
   for (size_t c = 0; c < n; c++) {
     uint64_t *first = columns.keys.get() + columns.start[c], *last = columns.keys.get() + columns.start[c + 1];
     std::sort(first, last);

@@ -14,6 +14,7 @@
 // stored, even in a column without couplings.
 
 #include "geometrycentral/utilities/utilities.h"
+#include "utilities/parallel_for.h"
 
 #include <Eigen/SparseCore>
 
@@ -87,7 +88,7 @@ void assembleCoupledMatrix(size_t n, size_t nCouplings, EndsF ends, Contribution
   std::copy(columns.outer.begin(), columns.outer.end(), matrix.outerIndexPtr());
   StorageIndex* inner = matrix.innerIndexPtr();
   T* values = matrix.valuePtr();
-#pragma omp parallel for schedule(static)
+  MESHQ_PARALLEL_FOR(n)
   for (size_t c = 0; c < n; c++) {
     StorageIndex pos = columns.outer[c], diagonalPos = -1;
     T diagonal = T(0);

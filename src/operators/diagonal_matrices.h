@@ -4,6 +4,7 @@
 // to a sparse matrix.
 
 #include <Eigen/SparseCore>
+#include "utilities/parallel_for.h"
 
 #include <cstddef>
 
@@ -19,7 +20,7 @@ void diagonalMatrixFrom(size_t n, EntryF entry, Eigen::SparseMatrix<double>& mat
   StorageIndex* outer = matrix.outerIndexPtr();
   StorageIndex* inner = matrix.innerIndexPtr();
   double* values = matrix.valuePtr();
-#pragma omp parallel for schedule(static)
+  MESHQ_PARALLEL_FOR(n)
   for (size_t i = 0; i < n; i++) {
     outer[i] = inner[i] = static_cast<StorageIndex>(i);
     values[i] = entry(i);

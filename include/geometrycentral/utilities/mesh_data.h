@@ -52,6 +52,14 @@ public:
     for (Eigen::Index i = 0; i < data.size(); i++) data[i] = defaultValue;
     registerWithMesh();
   }
+  // meshq extension: one slot per raw index, left uninitialised (T must be trivially copyable),
+  // for code that writes every slot next; saves a pass over fresh memory. defaultValue is T().
+  struct Uninitialized {};
+  MeshData(ParentMeshT& parentMesh, Uninitialized) : mesh(&parentMesh), defaultValue() {
+    static_assert(std::is_trivially_copyable<T>::value, "MeshData::Uninitialized needs a trivially copyable T");
+    data.resize(elementCapacity<E>(mesh));
+    registerWithMesh();
+  }
   // Construct, then fromVector(vector).
   MeshData(ParentMeshT& parentMesh, const Eigen::Matrix<T, Eigen::Dynamic, 1>& vector) : MeshData(parentMesh) {
     fromVector(vector);

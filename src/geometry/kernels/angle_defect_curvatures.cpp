@@ -1,4 +1,5 @@
 #include "geometry/kernels/angle_defect_curvatures.h"
+#include "utilities/parallel_for.h"
 
 #include "geometrycentral/utilities/utilities.h"
 
@@ -6,12 +7,12 @@ namespace geometrycentral {
 namespace surface {
 
 void vertexAngleDefects(const MeshView& m, const double* angleSum, const char* vertexIsBoundary, double* curvature) {
-#pragma omp parallel for schedule(static)
+  MESHQ_PARALLEL_FOR(m.nVertices)
   for (size_t v = 0; v < m.nVertices; v++) curvature[v] = vertexIsBoundary[v] ? 0. : 2. * PI - angleSum[v];
 }
 
 void faceAngleDefects(const MeshView& m, const double* scaledAngle, double* curvature) {
-#pragma omp parallel for schedule(static)
+  MESHQ_PARALLEL_FOR(m.nFaces)
   for (size_t f = 0; f < m.nFaces; f++) {
     size_t h0 = m.fHalfedge[f];
     size_t h1 = m.heNext[h0];

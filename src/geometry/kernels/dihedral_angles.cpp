@@ -1,11 +1,12 @@
 #include "geometry/kernels/dihedral_angles.h"
+#include "utilities/parallel_for.h"
 
 namespace geometrycentral {
 namespace surface {
 
 void dihedralAnglesFromFaceNormals(const MeshView& m, const Vector3* positions, const Vector3* faceNormals,
                                    double* dihedralAngles) {
-#pragma omp parallel for schedule(static)
+  MESHQ_PARALLEL_FOR(m.nEdges)
   for (size_t e = 0; e < m.nEdges; e++) {
     const size_t partner = dihedralPartnerHalfedge(m, e);
     if (partner == INVALID_IND) {

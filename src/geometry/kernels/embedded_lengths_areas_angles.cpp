@@ -1,21 +1,22 @@
 #include "geometry/kernels/embedded_lengths_areas_angles.h"
+#include "utilities/parallel_for.h"
 
 namespace geometrycentral {
 namespace surface {
 
 void edgeLengthsFromPositions(const MeshView& m, const Vector3* positions, double* edgeLengths) {
-#pragma omp parallel for schedule(static)
+  MESHQ_PARALLEL_FOR(m.nEdges)
   for (size_t e = 0; e < m.nEdges; e++) edgeLengths[e] = edgeLengthAt(m, positions, e);
 }
 
 void faceAreasFromPositions(const MeshView& m, const Vector3* positions, double* faceAreas) {
-#pragma omp parallel for schedule(static)
+  MESHQ_PARALLEL_FOR(m.nFaces)
   for (size_t f = 0; f < m.nFaces; f++) faceAreas[f] = faceAreaAt(m, positions, f);
 }
 
 void cornerAnglesFromPositions(const MeshView& m, const Vector3* positions, double* cornerAngles) {
   // Per face, walking its sides: side h = (a -> b) and its successor (b -> c) give the corner at b.
-#pragma omp parallel for schedule(static)
+  MESHQ_PARALLEL_FOR(m.nFaces)
   for (size_t f = 0; f < m.nFaces; f++) {
     const size_t h0 = m.fHalfedge[f];
     size_t h = h0;

@@ -1,11 +1,12 @@
 #include "geometry/kernels/face_tangent_spaces.h"
+#include "utilities/parallel_for.h"
 
 namespace geometrycentral {
 namespace surface {
 
 void halfedgeVectorsInFaceFromLengths(const MeshView& m, const double* edgeLength, const double* faceArea,
                                       Vector2* halfedgeVector) {
-#pragma omp parallel for schedule(static)
+  MESHQ_PARALLEL_FOR(m.nFaces)
   for (size_t f = 0; f < m.nFaces; f++) {
     size_t hAB = m.fHalfedge[f];
     size_t hBC = m.heNext[hAB];
@@ -25,14 +26,14 @@ void halfedgeVectorsInFaceFromLengths(const MeshView& m, const double* edgeLengt
   }
 
   if (!m.implicitTwin) return; // general meshes have no exterior halfedges
-#pragma omp parallel for schedule(static)
+  MESHQ_PARALLEL_FOR(m.nHalfedges)
   for (size_t h = 0; h < m.nHalfedges; h++) {
     if (!m.isInterior(h)) halfedgeVector[h] = Vector2::undefined();
   }
 }
 
 void transportAcrossHalfedgesFromFaceVectors(const MeshView& m, const Vector2* halfedgeVector, Vector2* transport) {
-#pragma omp parallel for schedule(static)
+  MESHQ_PARALLEL_FOR(m.nEdges)
   for (size_t e = 0; e < m.nEdges; e++) {
     if (m.edgeIsBoundary(e)) continue;
     size_t a = m.edgeHalfedge(e);

@@ -1,4 +1,5 @@
 #include "geometry/kernels/intrinsic_lengths_areas_angles.h"
+#include "utilities/parallel_for.h"
 
 #include "geometry/kernels/triangle_from_lengths.h"
 
@@ -18,7 +19,7 @@ inline double halfCotanAt(const MeshView& m, const double* edgeLength, const dou
 } // namespace
 
 void faceAreasFromLengths(const MeshView& m, const double* edgeLength, double* faceArea) {
-#pragma omp parallel for schedule(static)
+  MESHQ_PARALLEL_FOR(m.nFaces)
   for (size_t f = 0; f < m.nFaces; f++) {
     size_t h0 = m.fHalfedge[f];
     size_t h1 = m.heNext[h0];
@@ -30,7 +31,7 @@ void faceAreasFromLengths(const MeshView& m, const double* edgeLength, double* f
 void cornerAnglesFromLengths(const MeshView& m, const double* edgeLength, double* cornerAngle) {
   // The corner of halfedge h = (i → j) in triangle (i, j, k) is at i, between sides ij and ki,
   // opposite jk.
-#pragma omp parallel for schedule(static)
+  MESHQ_PARALLEL_FOR(m.nHalfedges)
   for (size_t h = 0; h < m.nHalfedges; h++) {
     if (!m.isInterior(h)) continue;
     size_t hOpposite = m.heNext[h];
@@ -42,7 +43,7 @@ void cornerAnglesFromLengths(const MeshView& m, const double* edgeLength, double
 
 void halfedgeCotanWeightsFromLengths(const MeshView& m, const double* edgeLength, const double* faceArea,
                                      double* halfedgeCotan) {
-#pragma omp parallel for schedule(static)
+  MESHQ_PARALLEL_FOR(m.nHalfedges)
   for (size_t h = 0; h < m.nHalfedges; h++) {
     halfedgeCotan[h] = m.isInterior(h) ? halfCotanAt(m, edgeLength, faceArea, h) : 0.;
   }
@@ -50,7 +51,7 @@ void halfedgeCotanWeightsFromLengths(const MeshView& m, const double* edgeLength
 
 void edgeCotanWeightsFromLengths(const MeshView& m, const double* edgeLength, const double* faceArea,
                                  double* edgeCotan) {
-#pragma omp parallel for schedule(static)
+  MESHQ_PARALLEL_FOR(m.nEdges)
   for (size_t e = 0; e < m.nEdges; e++) {
     size_t first = m.edgeHalfedge(e);
     double sum = 0.;

@@ -1,4 +1,5 @@
 #include "geometry/kernels/mean_and_principal_curvatures.h"
+#include "utilities/parallel_for.h"
 
 namespace geometrycentral {
 namespace surface {
@@ -17,7 +18,7 @@ void meanCurvaturesFromDihedralAngles(const MeshView& m, const double* edgeLengt
 void principalCurvaturesFromMeanAndGaussian(size_t nVertices, PrincipalCurvature which, const double* meanCurvatures,
                                             const double* gaussianCurvatures, const double* dualAreas,
                                             double* curvatures) {
-#pragma omp parallel for schedule(static)
+  MESHQ_PARALLEL_FOR(nVertices)
   for (size_t v = 0; v < nVertices; v++) {
     curvatures[v] = principalCurvature(which, meanCurvatures[v], gaussianCurvatures[v], dualAreas[v]);
   }

@@ -1,4 +1,5 @@
 #include "geometry/kernels/normals.h"
+#include "utilities/parallel_for.h"
 
 #include <algorithm>
 
@@ -6,7 +7,7 @@ namespace geometrycentral {
 namespace surface {
 
 void faceNormalsFromPositions(const MeshView& m, const Vector3* positions, Vector3* faceNormals) {
-#pragma omp parallel for schedule(static)
+  MESHQ_PARALLEL_FOR(m.nFaces)
   for (size_t f = 0; f < m.nFaces; f++) faceNormals[f] = faceNormalAt(m, positions, f);
 }
 
@@ -20,7 +21,7 @@ void vertexNormalsFromFaceNormals(const MeshView& m, const Vector3* faceNormals,
     const Vector3& n = faceNormals[m.heFace[h]];
     if (n.isFinite()) vertexNormals[m.tail(h)] += cornerAngles[h] * n;
   }
-#pragma omp parallel for schedule(static)
+  MESHQ_PARALLEL_FOR(m.nVertices)
   for (size_t v = 0; v < m.nVertices; v++) vertexNormals[v] = unit(vertexNormals[v]);
 }
 

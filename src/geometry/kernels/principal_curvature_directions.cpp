@@ -1,4 +1,5 @@
 #include "geometry/kernels/principal_curvature_directions.h"
+#include "utilities/parallel_for.h"
 
 #include <algorithm>
 
@@ -31,7 +32,7 @@ void vertexPrincipalDirectionsFromDihedralAngles(const MeshView& m, const double
 void facePrincipalDirectionsFromDihedralAngles(const MeshView& m, const double* edgeLengths,
                                                const double* dihedralAngles, const Vector2* halfedgeVectorsInFace,
                                                Vector2* directions) {
-#pragma omp parallel for schedule(static)
+  MESHQ_PARALLEL_FOR(m.nFaces)
   for (size_t f = 0; f < m.nFaces; f++) {
     Vector2 sum = Vector2::zero();
     const size_t h0 = m.fHalfedge[f];

@@ -1,11 +1,12 @@
 #include "geometry/kernels/tangent_bases.h"
+#include "utilities/parallel_for.h"
 
 namespace geometrycentral {
 namespace surface {
 
 void faceTangentBasesFromPositions(const MeshView& m, const Vector3* positions, const Vector3* faceNormals,
                                    TangentBasis3* bases) {
-#pragma omp parallel for schedule(static)
+  MESHQ_PARALLEL_FOR(m.nFaces)
   for (size_t f = 0; f < m.nFaces; f++) {
     const size_t h = m.fHalfedge[f];
     const Vector3& n = faceNormals[f];
@@ -54,7 +55,7 @@ void vertexTangentBasesFromVertexVectors(const MeshView& m, const Vector3* posit
     bases[v][0] += turnBack((positions[m.tail(entering)] - pv).removeComponent(n), n,
                             z * Vector2::fromAngle(cornerScaledAngles[h]), r);
   }
-#pragma omp parallel for schedule(static)
+  MESHQ_PARALLEL_FOR(m.nVertices)
   for (size_t v = 0; v < m.nVertices; v++) {
     const Vector3 basisX = unit(bases[v][0]);
     bases[v] = {{basisX, cross(vertexNormals[v], basisX)}};

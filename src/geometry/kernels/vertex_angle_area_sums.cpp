@@ -1,4 +1,5 @@
 #include "geometry/kernels/vertex_angle_area_sums.h"
+#include "utilities/parallel_for.h"
 
 #include "geometrycentral/utilities/utilities.h"
 
@@ -33,7 +34,7 @@ void vertexAngleSumsFromCornerAngles(const MeshView& m, const double* cornerAngl
 
 void cornerScaledAnglesFromAngleSums(const MeshView& m, const double* cornerAngle, const double* angleSum,
                                      const char* vertexIsBoundary, double* scaledAngle) {
-#pragma omp parallel for schedule(static)
+  MESHQ_PARALLEL_FOR(m.nHalfedges)
   for (size_t h = 0; h < m.nHalfedges; h++) {
     if (!m.isInterior(h)) continue;
     size_t v = m.tail(h);

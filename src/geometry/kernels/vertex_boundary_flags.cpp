@@ -1,4 +1,5 @@
 #include "geometry/kernels/vertex_boundary_flags.h"
+#include "utilities/parallel_for.h"
 
 namespace geometrycentral {
 namespace surface {
@@ -7,7 +8,7 @@ std::vector<char> vertexBoundaryFlags(const MeshView& m) {
   std::vector<char> isBoundary(m.nVertices, 0);
   if (m.implicitTwin) {
     // A boundary vertex's v.halfedge() leaves it along the boundary, with its twin exterior.
-#pragma omp parallel for schedule(static)
+    MESHQ_PARALLEL_FOR(m.nVertices)
     for (size_t v = 0; v < m.nVertices; v++) isBoundary[v] = !m.isInterior(m.twin(m.vHalfedge[v]));
   } else {
     // Both ends of every boundary edge; a serial scatter (each vertex may be marked several times).

@@ -1,4 +1,5 @@
 #include "geometry/kernels/vertex_tangent_spaces.h"
+#include "utilities/parallel_for.h"
 
 #include <vector>
 
@@ -107,7 +108,7 @@ void halfedgeVectorsInVertexFromScaledAngles(const MeshView& m, const double* ed
   }
 
   // Each vertex writes only its own outgoing halfedges.
-#pragma omp parallel for schedule(static)
+  MESHQ_PARALLEL_FOR(m.nVertices)
   for (size_t v = 0; v < m.nVertices; v++) {
     if (m.implicitTwin || hasOrientedFan(m, v, cornerCount[v])) {
       writeVertexFrame(m, v, edgeLength, scaledAngle, halfedgeVector);
@@ -117,7 +118,7 @@ void halfedgeVectorsInVertexFromScaledAngles(const MeshView& m, const double* ed
 
 void transportAlongHalfedgesFromVertexVectors(const MeshView& m, const Vector2* halfedgeVector,
                                               const double* scaledAngle, Vector2* transport) {
-#pragma omp parallel for schedule(static)
+  MESHQ_PARALLEL_FOR(m.nEdges)
   for (size_t e = 0; e < m.nEdges; e++) {
     size_t a = m.edgeHalfedge(e);
     size_t b = m.twin(a);
