@@ -22,21 +22,21 @@ EmbeddedGeometryInterface::EmbeddedGeometryInterface(SurfaceMesh& mesh_) : Extri
 
 void EmbeddedGeometryInterface::computeEdgeLengths() {
   vertexPositionsQ.ensureHave();
-  edgeLengths = EdgeData<double>(mesh);
+  edgeLengths = EdgeData<double>(mesh, EdgeData<double>::Uninitialized{});
   edgeLengthsFromPositions(MeshView(mesh), vertexPositions.raw().data(), edgeLengths.raw().data());
 }
 
 void EmbeddedGeometryInterface::computeEdgeDihedralAngles() {
   vertexPositionsQ.ensureHave();
   faceNormalsQ.ensureHave();
-  edgeDihedralAngles = EdgeData<double>(mesh);
+  edgeDihedralAngles = EdgeData<double>(mesh, EdgeData<double>::Uninitialized{});
   dihedralAnglesFromFaceNormals(MeshView(mesh), vertexPositions.raw().data(), faceNormals.raw().data(),
                                 edgeDihedralAngles.raw().data());
 }
 
 void EmbeddedGeometryInterface::computeFaceAreas() {
   vertexPositionsQ.ensureHave();
-  faceAreas = FaceData<double>(mesh);
+  faceAreas = FaceData<double>(mesh, FaceData<double>::Uninitialized{});
   faceAreasFromPositions(MeshView(mesh), vertexPositions.raw().data(), faceAreas.raw().data());
 }
 
@@ -50,7 +50,7 @@ void EmbeddedGeometryInterface::computeHalfedgeCotanWeights() {
   MeshView view(mesh);
   requireTriangular(view, "halfedgeCotanWeights");
   vertexPositionsQ.ensureHave();
-  halfedgeCotanWeights = HalfedgeData<double>(mesh);
+  halfedgeCotanWeights = HalfedgeData<double>(mesh, HalfedgeData<double>::Uninitialized{});
   halfedgeCotanWeightsFromPositions(view, vertexPositions.raw().data(), halfedgeCotanWeights.raw().data());
 }
 
@@ -58,7 +58,7 @@ void EmbeddedGeometryInterface::computeEdgeCotanWeights() {
   MeshView view(mesh);
   requireTriangular(view, "edgeCotanWeights");
   vertexPositionsQ.ensureHave();
-  edgeCotanWeights = EdgeData<double>(mesh);
+  edgeCotanWeights = EdgeData<double>(mesh, EdgeData<double>::Uninitialized{});
   edgeCotanWeightsFromPositions(view, vertexPositions.raw().data(), edgeCotanWeights.raw().data());
 }
 
@@ -66,14 +66,14 @@ void EmbeddedGeometryInterface::computeEdgeCotanWeights() {
 
 void EmbeddedGeometryInterface::computeFaceNormals() {
   vertexPositionsQ.ensureHave();
-  faceNormals = FaceData<Vector3>(mesh);
+  faceNormals = FaceData<Vector3>(mesh, FaceData<Vector3>::Uninitialized{});
   faceNormalsFromPositions(MeshView(mesh), vertexPositions.raw().data(), faceNormals.raw().data());
 }
 
 void EmbeddedGeometryInterface::computeVertexNormals() {
   faceNormalsQ.ensureHave();
   cornerAnglesQ.ensureHave();
-  vertexNormals = VertexData<Vector3>(mesh);
+  vertexNormals = VertexData<Vector3>(mesh, VertexData<Vector3>::Uninitialized{});
   vertexNormalsFromFaceNormals(MeshView(mesh), faceNormals.raw().data(), cornerAngles.raw().data(),
                                vertexNormals.raw().data());
 }
@@ -83,7 +83,7 @@ void EmbeddedGeometryInterface::computeVertexNormals() {
 void EmbeddedGeometryInterface::computeFaceTangentBasis() {
   vertexPositionsQ.ensureHave();
   faceNormalsQ.ensureHave();
-  faceTangentBasis = FaceData<TangentBasis>(mesh);
+  faceTangentBasis = FaceData<TangentBasis>(mesh, FaceData<TangentBasis>::Uninitialized{});
   faceTangentBasesFromPositions(MeshView(mesh), vertexPositions.raw().data(), faceNormals.raw().data(),
                                 faceTangentBasis.raw().data());
 }

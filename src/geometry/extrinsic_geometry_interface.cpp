@@ -24,7 +24,7 @@ void ExtrinsicGeometryInterface::computeVertexMinPrincipalCurvatures() {
   vertexMeanCurvaturesQ.ensureHave();
   vertexGaussianCurvaturesQ.ensureHave();
   vertexDualAreasQ.ensureHave();
-  vertexMinPrincipalCurvatures = VertexData<double>(mesh);
+  vertexMinPrincipalCurvatures = VertexData<double>(mesh, VertexData<double>::Uninitialized{});
   principalCurvaturesFromMeanAndGaussian(mesh.nVerticesCapacity(), PrincipalCurvature::Min,
                                          vertexMeanCurvatures.raw().data(), vertexGaussianCurvatures.raw().data(),
                                          vertexDualAreas.raw().data(), vertexMinPrincipalCurvatures.raw().data());
@@ -34,7 +34,7 @@ void ExtrinsicGeometryInterface::computeVertexMaxPrincipalCurvatures() {
   vertexMeanCurvaturesQ.ensureHave();
   vertexGaussianCurvaturesQ.ensureHave();
   vertexDualAreasQ.ensureHave();
-  vertexMaxPrincipalCurvatures = VertexData<double>(mesh);
+  vertexMaxPrincipalCurvatures = VertexData<double>(mesh, VertexData<double>::Uninitialized{});
   principalCurvaturesFromMeanAndGaussian(mesh.nVerticesCapacity(), PrincipalCurvature::Max,
                                          vertexMeanCurvatures.raw().data(), vertexGaussianCurvatures.raw().data(),
                                          vertexDualAreas.raw().data(), vertexMaxPrincipalCurvatures.raw().data());
@@ -58,7 +58,7 @@ void ExtrinsicGeometryInterface::computeFacePrincipalCurvatureDirections() {
   edgeLengthsQ.ensureHave();
   edgeDihedralAnglesQ.ensureHave();
   halfedgeVectorsInFaceQ.ensureHave();
-  facePrincipalCurvatureDirections = FaceData<Vector2>(mesh);
+  facePrincipalCurvatureDirections = FaceData<Vector2>(mesh, FaceData<Vector2>::Uninitialized{});
   facePrincipalDirectionsFromDihedralAngles(view, edgeLengths.raw().data(), edgeDihedralAngles.raw().data(),
                                             halfedgeVectorsInFace.raw().data(),
                                             facePrincipalCurvatureDirections.raw().data());

@@ -26,7 +26,7 @@ void IntrinsicGeometryInterface::computeFaceAreas() {
   MeshView view(mesh);
   requireTriangular(view, "faceAreas");
   edgeLengthsQ.ensureHave();
-  faceAreas = FaceData<double>(mesh);
+  faceAreas = FaceData<double>(mesh, FaceData<double>::Uninitialized{});
   faceAreasFromLengths(view, edgeLengths.raw().data(), faceAreas.raw().data());
 }
 
@@ -64,7 +64,7 @@ void IntrinsicGeometryInterface::computeHalfedgeCotanWeights() {
   requireTriangular(view, "halfedgeCotanWeights");
   edgeLengthsQ.ensureHave();
   faceAreasQ.ensureHave();
-  halfedgeCotanWeights = HalfedgeData<double>(mesh);
+  halfedgeCotanWeights = HalfedgeData<double>(mesh, HalfedgeData<double>::Uninitialized{});
   halfedgeCotanWeightsFromLengths(view, edgeLengths.raw().data(), faceAreas.raw().data(),
                                   halfedgeCotanWeights.raw().data());
 }
@@ -74,7 +74,7 @@ void IntrinsicGeometryInterface::computeEdgeCotanWeights() {
   requireTriangular(view, "edgeCotanWeights");
   edgeLengthsQ.ensureHave();
   faceAreasQ.ensureHave();
-  edgeCotanWeights = EdgeData<double>(mesh);
+  edgeCotanWeights = EdgeData<double>(mesh, EdgeData<double>::Uninitialized{});
   edgeCotanWeightsFromLengths(view, edgeLengths.raw().data(), faceAreas.raw().data(), edgeCotanWeights.raw().data());
 }
 
@@ -95,7 +95,7 @@ void IntrinsicGeometryInterface::computeMeshLengthScale() {
 void IntrinsicGeometryInterface::computeVertexGaussianCurvatures() {
   vertexAngleSumsQ.ensureHave();
   MeshView view(mesh);
-  vertexGaussianCurvatures = VertexData<double>(mesh);
+  vertexGaussianCurvatures = VertexData<double>(mesh, VertexData<double>::Uninitialized{});
   vertexAngleDefects(view, vertexAngleSums.raw().data(), vertexBoundaryFlags(view).data(),
                      vertexGaussianCurvatures.raw().data());
 }
@@ -104,7 +104,7 @@ void IntrinsicGeometryInterface::computeFaceGaussianCurvatures() {
   MeshView view(mesh);
   requireTriangular(view, "faceGaussianCurvatures");
   cornerScaledAnglesQ.ensureHave();
-  faceGaussianCurvatures = FaceData<double>(mesh);
+  faceGaussianCurvatures = FaceData<double>(mesh, FaceData<double>::Uninitialized{});
   faceAngleDefects(view, cornerScaledAngles.raw().data(), faceGaussianCurvatures.raw().data());
 }
 

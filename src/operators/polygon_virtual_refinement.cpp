@@ -130,7 +130,7 @@ Eigen::VectorXd faceWeights(const PolygonFace& face, const double* weights) {
 } // namespace
 
 void computeVirtualVertexWeights(const MeshView& m, const Vector3* positions, double* weights) {
-#pragma omp parallel
+#pragma omp parallel if (m.nFaces >= kMinParallelIterations)
   {
     PolygonFace face;
 #pragma omp for schedule(static)
@@ -162,14 +162,10 @@ Eigen::SparseMatrix<double> assembleVirtualRefinementGalerkinMass(const MeshView
 
 Eigen::SparseMatrix<double> assembleVirtualRefinementLumpedMass(const MeshView& m, const Vector3* positions,
                                                                 const double* weights) {
-  return assemblePerFace<double>(m, positions, m.nVertices, m.nVertices, degreeItself,
-                                 [&](size_t, const PolygonFace& face, Eigen::Triplet<double>* out) {
-                                   Eigen::VectorXd rowSums =
-                                       virtualRefinementMass(face.X, faceWeights(face, weights)).rowwise().sum();
-                                   for (size_t i = 0; i < face.degree(); i++) {
-                                     *out++ = Eigen::Triplet<double>(face.vertices[i], face.vertices[i], rowSums[i]);
-                                   }
-                                 });
+  return assemblePerFaceDiagonal(m, positions, [&](size_t, const PolygonFace& face, double* out) {
+    const Eigen::VectorXd rowSums = virtualRefinementMass(face.X, faceWeights(face, weights)).rowwise().sum();
+    for (size_t i = 0; i < face.degree(); i++) out[i] = rowSums[i];
+  });
 }
 
 } // namespace surface
