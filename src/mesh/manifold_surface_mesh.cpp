@@ -16,8 +16,13 @@ namespace {
 
 // Sides numbered face by face: side s of face f runs from poly[s] to poly[s + 1].
 struct SideTable {
-  std::vector<size_t> tail, tip, face;
+  std::vector<size_t> tail, tip;
   std::vector<size_t> faceOffset; // nFaces + 1
+
+  // The face of side s (only error diagnoses ask, so a search rather than another array).
+  size_t faceOf(size_t s) const {
+    return static_cast<size_t>(std::upper_bound(faceOffset.begin(), faceOffset.end(), s) - faceOffset.begin()) - 1;
+  }
 };
 
 SideTable makeSideTable(const std::vector<std::vector<size_t>>& polygons) {
@@ -27,14 +32,12 @@ SideTable makeSideTable(const std::vector<std::vector<size_t>>& polygons) {
   size_t nS = t.faceOffset.back();
   t.tail.resize(nS);
   t.tip.resize(nS);
-  t.face.resize(nS);
   for (size_t f = 0; f < polygons.size(); f++) {
     const auto& poly = polygons[f];
     for (size_t i = 0; i < poly.size(); i++) {
       size_t s = t.faceOffset[f] + i;
       t.tail[s] = poly[i];
       t.tip[s] = poly[(i + 1) % poly.size()];
-      t.face[s] = f;
     }
   }
   return t;
@@ -74,7 +77,7 @@ std::pair<size_t, size_t> sidesFromTo(const detail::IndexGroups& byTail, const S
         for (int relation = 1; relation >= 0; relation--) {
           auto range = relation ? sidesFromTo(byTail, sides, a, b) : sidesFromTo(byTail, sides, b, a);
           for (size_t k = range.first; k < range.second; k++) {
-            size_t g = sides.face[byTail.items[k]];
+            size_t g = sides.faceOf(byTail.items[k]);
             if (g == f) continue;
             int want = flip[f] ^ relation;
             if (flip[g] == -1) {
@@ -108,7 +111,7 @@ std::pair<size_t, size_t> sidesFromTo(const detail::IndexGroups& byTail, const S
   std::vector<size_t> shown(flipped.begin(), flipped.begin() + nShown);
   auto dup = sidesFromTo(byTail, sides, sides.tail[exampleSide], sides.tip[exampleSide]);
   std::vector<size_t> dupFaces;
-  for (size_t k = dup.first; k < dup.second; k++) dupFaces.push_back(sides.face[byTail.items[k]]);
+  for (size_t k = dup.first; k < dup.second; k++) dupFaces.push_back(sides.faceOf(byTail.items[k]));
   throw std::runtime_error("inconsistent face orientation: faces " + faceList(dupFaces) + " all traverse edge " +
                            std::to_string(sides.tail[exampleSide]) + " -> " + std::to_string(sides.tip[exampleSide]) +
                            " in the same direction; flipping face" + (flipped.size() > 1 ? "s " : " ") +
@@ -121,8 +124,12 @@ std::pair<size_t, size_t> sidesFromTo(const detail::IndexGroups& byTail, const S
 
 ManifoldSurfaceMesh::ManifoldSurfaceMesh() : SurfaceMesh(true) {}
 
-ManifoldSurfaceMesh::ManifoldSurfaceMesh(const std::vector<std::vector<size_t>>& polygons) : SurfaceMesh(true) {
-  const size_t nV = validatePolygons(polygons);
+namespace {
+
+// twinSide of every side: its reverse side, INVALID_IND on the boundary; throws on a non-manifold
+// edge or inconsistent orientation. The side tables live only here, so they are freed before the
+// mesh arrays are built.
+std::vector<size_t> glueReverseSides(const std::vector<std::vector<size_t>>& polygons, size_t nV) {
   SideTable sides = makeSideTable(polygons);
   const size_t nS = sides.tail.size();
 
@@ -143,8 +150,8 @@ ManifoldSurfaceMesh::ManifoldSurfaceMesh(const std::vector<std::vector<size_t>>&
     size_t nForward = forward.second - forward.first, nBackward = backward.second - backward.first;
     if (nForward + nBackward > 2) {
       std::vector<size_t> faces;
-      for (size_t k = forward.first; k < forward.second; k++) faces.push_back(sides.face[byTail.items[k]]);
-      for (size_t k = backward.first; k < backward.second; k++) faces.push_back(sides.face[byTail.items[k]]);
+      for (size_t k = forward.first; k < forward.second; k++) faces.push_back(sides.faceOf(byTail.items[k]));
+      for (size_t k = backward.first; k < backward.second; k++) faces.push_back(sides.faceOf(byTail.items[k]));
       std::sort(faces.begin(), faces.end());
       throw std::runtime_error("non-manifold edge between vertices " + std::to_string(std::min(a, b)) + " and " +
                                std::to_string(std::max(a, b)) + ": it is shared by " + std::to_string(faces.size()) +
@@ -159,7 +166,14 @@ ManifoldSurfaceMesh::ManifoldSurfaceMesh(const std::vector<std::vector<size_t>>&
   if (orientationProblemSide != INVALID_IND) {
     throwOrientationProblem(sides, byTail, polygons.size(), orientationProblemSide);
   }
-  buildFromTwinSides(polygons, nV, twinSide);
+  return twinSide;
+}
+
+} // namespace
+
+ManifoldSurfaceMesh::ManifoldSurfaceMesh(const std::vector<std::vector<size_t>>& polygons) : SurfaceMesh(true) {
+  const size_t nV = validatePolygons(polygons);
+  buildFromTwinSides(polygons, nV, glueReverseSides(polygons, nV));
 }
 
 ManifoldSurfaceMesh::ManifoldSurfaceMesh(const std::vector<std::vector<size_t>>& polygons,
@@ -197,16 +211,17 @@ ManifoldSurfaceMesh::ManifoldSurfaceMesh(const std::vector<std::vector<size_t>>&
       twinSide[s] = t;
     }
   }
-  buildFromTwinSides(polygons, nV, twinSide);
+  buildFromTwinSides(polygons, nV, std::move(twinSide));
 }
 
 void ManifoldSurfaceMesh::buildFromTwinSides(const std::vector<std::vector<size_t>>& polygons, size_t nV,
-                                             const std::vector<size_t>& twinSide) {
+                                             std::vector<size_t> twinSide) {
   const size_t nF = polygons.size();
   const size_t nS = twinSide.size();
 
   // Edges in order of first encounter: a side whose twin came earlier takes the odd halfedge.
-  std::vector<size_t> sideHalfedge(nS);
+  // Computed in place: when side s is reached, every earlier slot already holds its halfedge.
+  std::vector<size_t>& sideHalfedge = twinSide;
   size_t nE = 0;
   for (size_t s = 0; s < nS; s++) {
     size_t t = twinSide[s];
@@ -260,12 +275,11 @@ void ManifoldSurfaceMesh::buildFromTwinSides(const std::vector<std::vector<size_
   // array: the k-th loop found takes face slot nF + k, hence BoundaryLoop index nBL − 1 − k (as in
   // the reference).
   std::vector<size_t> loopStart;
-  std::vector<size_t> loopOf(nH, INVALID_IND);
   for (size_t h = 1; h < nH; h += 2) {
-    if (heFaceArr[h] != INVALID_IND || loopOf[h] != INVALID_IND) continue;
+    if (heFaceArr[h] != INVALID_IND) continue;
     size_t g = h;
     do {
-      loopOf[g] = loopStart.size();
+      heFaceArr[g] = nF + loopStart.size();
       g = heNextArr[g];
     } while (g != h);
     loopStart.push_back(h);
@@ -273,9 +287,6 @@ void ManifoldSurfaceMesh::buildFromTwinSides(const std::vector<std::vector<size_
   const size_t nBL = loopStart.size();
   fHalfedgeArr.resize(nF + nBL);
   for (size_t k = 0; k < nBL; k++) fHalfedgeArr[nF + k] = loopStart[k];
-  for (size_t h = 1; h < nH; h += 2) {
-    if (loopOf[h] != INVALID_IND) heFaceArr[h] = nF + loopOf[h];
-  }
 
   // v.halfedge(): the outgoing halfedge at v's last corner; boundary vertices take the interior
   // halfedge leaving them along the boundary.

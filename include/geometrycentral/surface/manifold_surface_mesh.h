@@ -33,9 +33,10 @@ public:
   std::unique_ptr<SurfaceMesh> copyToSurfaceMesh() const override;
 
 private:
-  // twinSide[s]: the side glued to side s (sides numbered face by face), or INVALID_IND.
+  // twinSide[s]: the side glued to side s (sides numbered face by face), or INVALID_IND. Taken by
+  // value and reused as scratch, so construction holds one side-sized array less at its peak.
   void buildFromTwinSides(const std::vector<std::vector<size_t>>& polygons, size_t nVertices,
-                          const std::vector<size_t>& twinSide);
+                          std::vector<size_t> twinSide);
 };
 
 } // namespace surface
