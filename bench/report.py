@@ -68,9 +68,9 @@ def mark(ok):
 
 def main_table(results, mesh):
     versus = "meshq 2T" if METRIC == "ms" else "meshq 1T"
-    header = ("| case | meshq 1T ms | meshq 2T ms | bare ms | gc ms | gc / %s | meshq 1T / bare | "
+    header = ("| case | meshq 1T ms | meshq 2T ms | bare ms | gc ms | gc / %s | meshq 1T / bare | gc / bare | "
               "2T speed-up | targets |" % versus)
-    lines = [header, "|" + "---|" * 9]
+    lines = [header, "|" + "---|" * 10]
     def order(key):
         family = key[0].split("/")[0]
         return (FAMILIES.index(family) if family in FAMILIES else len(FAMILIES), key[0])
@@ -87,6 +87,7 @@ def main_table(results, mesh):
         fast = m2 if m2 is not None and METRIC == "ms" else m1
         versus_gc = g / fast if g and fast else None
         versus_bare = m1 / b if m1 and b else None
+        gc_over_bare = g / b if g and b else None
         wall1 = ms(row.get("meshq-1t"), "ms")
         speedup = wall1 / m2 if wall1 and m2 else None
         targets = []
@@ -103,12 +104,12 @@ def main_table(results, mesh):
         errors = [t + ": " + e["error"][:60] for t, e in row.items() if "error" in e]
         if errors:
             targets.append("; ".join(errors))
-        lines.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
-            name, fmt(m1), fmt(m2), fmt(b), fmt(g), fmt(versus_gc), fmt(versus_bare), fmt(speedup),
-            ", ".join(targets)))
+        lines.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+            name, fmt(m1), fmt(m2), fmt(b), fmt(g), fmt(versus_gc), fmt(versus_bare), fmt(gc_over_bare),
+            fmt(speedup), ", ".join(targets)))
     extras = [k for k in results if k[1] == mesh and k[0] in ("bare-parse/ply-bytes",)]
     for key in extras:
-        lines.append("| %s (file read alone) | | | %s | | | | | |" % (key[0], fmt(ms(results[key].get("meshq-1t")))))
+        lines.append("| %s (file read alone) | | | %s | | | | | | |" % (key[0], fmt(ms(results[key].get("meshq-1t")))))
     return "\n".join(lines)
 
 

@@ -3,7 +3,7 @@
 
     run_benchmarks.py --out DIR [--meshes spot_4] [--filter REGEX] [--repetitions 5]
                       [--iterations 1] [--min-time 0.05] [--threads 1,2] [--allocator default|retain|both]
-                      [--memory-meshes spot_4,spot_5] [--build-dir build-bench] [--no-gc]
+                      [--memory-meshes spot_4,spot_5] [--memory-only] [--build-dir build-bench] [--no-gc]
 
 For each allocator setting and each mesh, in this order so the runs interleave: meshq_bench with
 each thread count (bare-array baselines only with 1 thread), then gc_bench. Then, in a fresh
@@ -44,6 +44,7 @@ def main():
     parser.add_argument("--allocator", choices=["default", "retain", "both"], default="default")
     parser.add_argument("--memory-meshes", default="")
     parser.add_argument("--no-gc", action="store_true")
+    parser.add_argument("--memory-only", action="store_true", help="only the peak-memory probes (memory.jsonl is replaced)")
     args = parser.parse_args()
 
     bench_dir = os.path.join(args.build_dir, "bench")
@@ -61,7 +62,7 @@ def main():
         out = os.path.join(args.out, allocator)
         os.makedirs(out, exist_ok=True)
         with open(os.path.join(out, "stderr.log"), "a") as log:
-            for mesh in args.meshes.split(","):
+            for mesh in [] if args.memory_only else args.meshes.split(","):
                 for tag, binary, extra in binaries:
                     if tag.startswith("meshq") and tag != "meshq-1t":
                         extra = extra + ["--no-bare"]  # the baselines are single-threaded
@@ -76,7 +77,7 @@ def main():
                     if result.returncode != 0:
                         print(result.stderr[-2000:], file=sys.stderr)
             if args.memory_meshes:
-                with open(os.path.join(out, "memory.jsonl"), "a") as memory:
+                with open(os.path.join(out, "memory.jsonl"), "w" if args.memory_only else "a") as memory:
                     for mesh in args.memory_meshes.split(","):
                         path = os.path.join(args.build_dir, "tmp", "bench-meshes", mesh + ".obj")
                         for step in MEMORY_STEPS:

@@ -5,6 +5,7 @@
 #include "geometrycentral/utilities/parallel.h"
 
 #include "test_support.h"
+#include "utilities/parallel_for.h"
 
 #include <gtest/gtest.h>
 
@@ -190,29 +191,33 @@ TEST(ParallelThreads, SetAndGetNumThreads) {
   EXPECT_EQ(getNumThreads(), defaultThreads);
 }
 
+// Every mesh below has more than kMinParallelIterations (20,000) vertices, faces and edges, so
+// the kernels' parallel paths run (shorter loops are serial by design).
+static_assert(kMinParallelIterations <= 20000, "grow the meshes below with the threshold");
+
 TEST(ParallelDeterminism, EveryQuantityOnAClosedManifoldTriangleMesh) {
   ASSERT_EQ(allQuantities().size(), static_cast<size_t>(allQuantityCount));
-  auto [mesh, geometry] = meshq_test::makeManifold(meshq_test::icosphere(5)); // 20,480 faces
+  auto [mesh, geometry] = meshq_test::makeManifold(meshq_test::icosphere(6)); // 40,962 V, 81,920 F
   EXPECT_EQ(expectEveryQuantityIndependentOfThreads(*mesh, *geometry), allQuantityCount);
 }
 
 TEST(ParallelDeterminism, EveryQuantityOnAManifoldMeshWithBoundary) {
-  auto [mesh, geometry] = meshq_test::makeManifold(meshq_test::annulus(0.5, 1.0, 160, 40));
+  auto [mesh, geometry] = meshq_test::makeManifold(meshq_test::annulus(0.5, 1.0, 320, 80));
   EXPECT_EQ(expectEveryQuantityIndependentOfThreads(*mesh, *geometry), allQuantityCount);
 }
 
 TEST(ParallelDeterminism, EveryQuantityOnAGeneralMesh) {
-  auto [mesh, geometry] = meshq_test::makeGeneral(meshq_test::torus(2.0, 0.7, 120, 60));
+  auto [mesh, geometry] = meshq_test::makeGeneral(meshq_test::torus(2.0, 0.7, 240, 120));
   EXPECT_GT(expectEveryQuantityIndependentOfThreads(*mesh, *geometry), 40);
 }
 
 TEST(ParallelDeterminism, EveryQuantityOnAQuadMesh) {
-  auto [mesh, geometry] = meshq_test::makeManifold(meshq_test::planarQuadGrid(120, 120));
+  auto [mesh, geometry] = meshq_test::makeManifold(meshq_test::planarQuadGrid(150, 150));
   EXPECT_GT(expectEveryQuantityIndependentOfThreads(*mesh, *geometry), 20); // triangle-only ones throw
 }
 
 TEST(ParallelDeterminism, EveryQuantityOnANonManifoldMesh) {
-  auto [mesh, geometry] = meshq_test::makeGeneral(meshq_test::nonManifoldFan(5));
+  auto [mesh, geometry] = meshq_test::makeGeneral(meshq_test::nonManifoldFan(30000));
   EXPECT_GT(expectEveryQuantityIndependentOfThreads(*mesh, *geometry), 20);
 }
 
