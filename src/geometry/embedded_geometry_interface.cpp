@@ -50,7 +50,7 @@ void EmbeddedGeometryInterface::computeHalfedgeCotanWeights() {
   MeshView view(mesh);
   requireTriangular(view, "halfedgeCotanWeights");
   vertexPositionsQ.ensureHave();
-  halfedgeCotanWeights = HalfedgeData<double>(mesh, HalfedgeData<double>::Uninitialized{});
+  halfedgeCotanWeights = HalfedgeData<double>(mesh, 0.); // exterior halfedges: 0
   halfedgeCotanWeightsFromPositions(view, vertexPositions.raw().data(), halfedgeCotanWeights.raw().data());
 }
 

@@ -11,10 +11,12 @@ namespace surface {
 // Interior halfedge h = (i -> j) of triangle (i, j, k): w_h = ½ cot θ_k with
 // cot θ_k = (p_i − p_k)·(p_j − p_k) / |(p_i − p_k) × (p_j − p_k)|. Zero area gives ±inf (NaN when
 // also degenerate in length), as the formula says.
-inline double halfedgeCotanWeightAt(const MeshView& m, const Vector3* p, size_t h) {
-  const Vector3& pk = p[m.tip(m.heNext[h])];
-  const Vector3 u = p[m.tail(h)] - pk, v = p[m.tip(h)] - pk;
+inline double halfCotanOpposite(const Vector3& pi, const Vector3& pj, const Vector3& pk) {
+  const Vector3 u = pi - pk, v = pj - pk;
   return 0.5 * dot(u, v) / norm(cross(u, v));
+}
+inline double halfedgeCotanWeightAt(const MeshView& m, const Vector3* p, size_t h) {
+  return halfCotanOpposite(p[m.tail(h)], p[m.tip(h)], p[m.tip(m.heNext[h])]);
 }
 
 // w_e = Σ w_h over the interior halfedges of e: two on an interior edge, one on a boundary edge,
@@ -37,7 +39,8 @@ inline double edgeCotanWeightAt(const MeshView& m, const Vector3* p, size_t e) {
   return w;
 }
 
-// Arrays indexed by raw halfedge / edge index; exterior halfedges get 0.
+// Arrays indexed by raw halfedge / edge index. halfedgeCotanWeightsFromPositions writes the interior
+// halfedges only (face by face, each corner's position loaded once); exterior ones keep their value.
 void halfedgeCotanWeightsFromPositions(const MeshView& m, const Vector3* positions, double* halfedgeWeights);
 void edgeCotanWeightsFromPositions(const MeshView& m, const Vector3* positions, double* edgeWeights);
 
