@@ -20,14 +20,14 @@ set(BENCH_MEMORY_SOURCES memory_probe.cpp plain_mesh_files.cpp quantity_cases.cp
 file(GLOB BENCH_BARE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bare/*.cpp)
 
 # ---- Against meshq.
-add_executable(meshq_bench ${BENCH_COMMON_SOURCES} ${BENCH_BARE_SOURCES})
+add_executable(meshq_bench ${BENCH_COMMON_SOURCES} ${BENCH_BARE_SOURCES} machine_ceiling.cpp)
 add_executable(meshq_bench_memory ${BENCH_MEMORY_SOURCES})
 foreach(target meshq_bench meshq_bench_memory)
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${target} PRIVATE MESHQ_BENCH_MESHQ ${BENCH_MESH_DIRS})
   target_link_libraries(${target} PRIVATE meshq)
 endforeach()
-target_link_libraries(meshq_bench PRIVATE benchmark::benchmark)
+target_link_libraries(meshq_bench PRIVATE benchmark::benchmark OpenMP::OpenMP_CXX)
 
 # ---- Against geometry-central, from the same sources minus the meshq-only ones.
 if(MESHQ_BENCH_AGAINST_GEOMETRY_CENTRAL)

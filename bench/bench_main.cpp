@@ -13,6 +13,7 @@
 
 #ifdef MESHQ_BENCH_MESHQ
 #include "bare/bare_benchmarks.h"
+#include "machine_ceiling.h"
 #endif
 
 #include <benchmark/benchmark.h>
@@ -90,6 +91,7 @@ int main(int argc, char** argv) {
     bench::registerMeshBenchmarks(mesh);
 #ifdef MESHQ_BENCH_MESHQ
     if (s.bareBaselines) bench::registerBareBenchmarks(mesh);
+    bench::registerMachineCeilingBenchmarks(mesh);
 #endif
   }
   benchmark::RunSpecifiedBenchmarks();

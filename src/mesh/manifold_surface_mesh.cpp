@@ -4,6 +4,7 @@
 
 #include "geometrycentral/surface/manifold_surface_mesh.h"
 
+#include "mesh/fresh_arrays.h"
 #include "mesh/index_grouping.h"
 
 #include <algorithm>
@@ -228,9 +229,9 @@ void ManifoldSurfaceMesh::buildFromTwinSides(const std::vector<std::vector<size_
     sideHalfedge[s] = (t != INVALID_IND && t < s) ? (sideHalfedge[t] ^ 1) : 2 * nE++;
   }
   const size_t nH = 2 * nE;
-  heNextArr.assign(nH, INVALID_IND);
-  heVertexArr.resize(nH);
-  heFaceArr.assign(nH, INVALID_IND);
+  fillFresh(heNextArr, nH, INVALID_IND);
+  fillFresh(heVertexArr, nH);
+  fillFresh(heFaceArr, nH, INVALID_IND);
   fHalfedgeArr.resize(nF);
   for (size_t f = 0, s = 0; f < nF; f++) {
     const auto& poly = polygons[f];

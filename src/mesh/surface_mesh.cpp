@@ -4,6 +4,7 @@
 #include "geometrycentral/surface/surface_mesh.h"
 
 #include "geometry/kernels/vertex_boundary_flags.h"
+#include "mesh/fresh_arrays.h"
 #include "mesh/index_grouping.h"
 
 #include <algorithm>
@@ -109,9 +110,9 @@ SurfaceMesh::SurfaceMesh(const std::vector<std::vector<size_t>>& polygons) : use
   // Halfedges face by face, side by side: the halfedge of side s of face f is offset(f) + s.
   size_t nH = 0;
   for (const auto& poly : polygons) nH += poly.size();
-  heNextArr.resize(nH);
-  heVertexArr.resize(nH);
-  heFaceArr.resize(nH);
+  fillFresh(heNextArr, nH);
+  fillFresh(heVertexArr, nH);
+  fillFresh(heFaceArr, nH);
   fHalfedgeArr.resize(nF);
   size_t h = 0;
   for (size_t f = 0; f < nF; f++) {
@@ -130,8 +131,8 @@ SurfaceMesh::SurfaceMesh(const std::vector<std::vector<size_t>>& polygons) : use
   // h0 of a group is the edge's halfedge, and edges are numbered in the order of their first
   // halfedge. The sibling cycle is h0 -> hn -> ... -> h1 -> h0 (each later halfedge is inserted
   // right after h0, as in the reference).
-  heEdgeArr.resize(nH);
-  heSiblingArr.resize(nH);
+  fillFresh(heEdgeArr, nH);
+  fillFresh(heSiblingArr, nH);
   {
     detail::IndexGroups byLow =
         detail::groupByKey(nH, nV, [&](size_t he) { return std::min(heVertexArr[he], tipOf(he)); });
@@ -168,8 +169,8 @@ SurfaceMesh::SurfaceMesh(const std::vector<std::vector<size_t>>& polygons) : use
 
   // Circular outgoing and incoming lists per vertex, in halfedge index order. v.halfedge() is the
   // last outgoing halfedge: the one at v's last corner in input order.
-  heVertOutNextArr.resize(nH);
-  heVertInNextArr.resize(nH);
+  fillFresh(heVertOutNextArr, nH);
+  fillFresh(heVertInNextArr, nH);
   vHeOutStartArr.assign(nV, INVALID_IND);
   vHeInStartArr.assign(nV, INVALID_IND);
   vHalfedgeArr.assign(nV, INVALID_IND);

@@ -14,6 +14,7 @@
 // stored, even in a column without couplings.
 
 #include "geometrycentral/utilities/utilities.h"
+#include "operators/sparse_storage.h"
 #include "utilities/parallel_for.h"
 
 #include <Eigen/SparseCore>
@@ -84,7 +85,7 @@ void assembleCoupledMatrix(size_t n, size_t nCouplings, EndsF ends, Contribution
   // Gather each column: its rows in increasing order, the diagonal among them.
   const size_t nnz = columns.outer[n];
   matrix.resize(n, n);
-  matrix.resizeNonZeros(nnz);
+  resizeNonZerosForAssembly(matrix, nnz);
   std::copy(columns.outer.begin(), columns.outer.end(), matrix.outerIndexPtr());
   StorageIndex* inner = matrix.innerIndexPtr();
   T* values = matrix.valuePtr();

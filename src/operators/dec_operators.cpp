@@ -3,6 +3,7 @@
 #include "operators/dec_operators.h"
 
 #include "operators/edge_walks.h"
+#include "operators/sparse_storage.h"
 
 #include <utility>
 #include <vector>
@@ -19,7 +20,7 @@ using StorageIndex = Eigen::SparseMatrix<double>::StorageIndex;
 template <typename EntryF>
 void fromRows(size_t nRows, size_t nCols, size_t perRow, EntryF entry, Eigen::SparseMatrix<double>& matrix) {
   matrix.resize(nRows, nCols);
-  matrix.resizeNonZeros(nRows * perRow);
+  resizeNonZerosForAssembly(matrix, nRows * perRow);
   StorageIndex* outer = matrix.outerIndexPtr();
   StorageIndex* inner = matrix.innerIndexPtr();
   double* values = matrix.valuePtr();

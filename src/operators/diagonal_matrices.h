@@ -3,8 +3,10 @@
 // storage. All n diagonal entries are stored, zeros included, as when Eigen converts a diagonal
 // to a sparse matrix.
 
-#include <Eigen/SparseCore>
+#include "operators/sparse_storage.h"
 #include "utilities/parallel_for.h"
+
+#include <Eigen/SparseCore>
 
 #include <cstddef>
 
@@ -16,7 +18,7 @@ template <typename EntryF>
 void diagonalMatrixFrom(size_t n, EntryF entry, Eigen::SparseMatrix<double>& matrix) {
   using StorageIndex = Eigen::SparseMatrix<double>::StorageIndex;
   matrix.resize(n, n);
-  matrix.resizeNonZeros(n);
+  resizeNonZerosForAssembly(matrix, n);
   StorageIndex* outer = matrix.outerIndexPtr();
   StorageIndex* inner = matrix.innerIndexPtr();
   double* values = matrix.valuePtr();

@@ -9,6 +9,7 @@
 
 #include "operators/polygon_face.h"
 #include "utilities/parallel_for.h"
+#include "operators/sparse_storage.h"
 
 #include <Eigen/SparseCore>
 
@@ -25,7 +26,7 @@ inline Eigen::SparseMatrix<double> storedDiagonal(const std::vector<double>& sum
   size_t nnz = 0;
   for (size_t i = 0; i < n; i++) nnz += stored[i];
   Eigen::SparseMatrix<double> matrix(n, n);
-  matrix.resizeNonZeros(nnz);
+  resizeNonZerosForAssembly(matrix, nnz);
   StorageIndex* outer = matrix.outerIndexPtr();
   StorageIndex pos = 0;
   for (size_t i = 0; i < n; i++) {

@@ -7,6 +7,7 @@
 // Eigen vectors in iteration order. A container detaches itself (size 0, no mesh) when its mesh
 // is destroyed.
 
+#include "geometrycentral/utilities/memory_advice.h"
 #include "geometrycentral/utilities/utilities.h"
 
 #include <Eigen/Core>
@@ -49,6 +50,7 @@ public:
   MeshData(ParentMeshT& parentMesh) : MeshData(parentMesh, T()) {}
   MeshData(ParentMeshT& parentMesh, T initVal) : mesh(&parentMesh), defaultValue(initVal) {
     data.resize(elementCapacity<E>(mesh));
+    adviseHugePages(data.data(), sizeof(T) * data.size());
     for (Eigen::Index i = 0; i < data.size(); i++) data[i] = defaultValue;
     registerWithMesh();
   }
@@ -58,6 +60,7 @@ public:
   MeshData(ParentMeshT& parentMesh, Uninitialized) : mesh(&parentMesh), defaultValue() {
     static_assert(std::is_trivially_copyable<T>::value, "MeshData::Uninitialized needs a trivially copyable T");
     data.resize(elementCapacity<E>(mesh));
+    adviseHugePages(data.data(), sizeof(T) * data.size());
     registerWithMesh();
   }
   // Construct, then fromVector(vector).
