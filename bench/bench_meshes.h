@@ -32,7 +32,7 @@ public:
   explicit BenchMesh(const std::string& name);
 
   std::string name;
-  PlainSoup soup; // parsed once with the bare OBJ reader, the same for both libraries
+  PlainSoup soup; // parsed once with the bare OBJ reader, the same for both libraries; unused vertices dropped
   std::vector<std::vector<size_t>> polygons;
 
   // Built on first use; the manifold one throws if the mesh is not manifold.

@@ -122,15 +122,22 @@ def memory_table(directory):
         for line in fh:
             r = json.loads(line)
             records[(r["mesh_name"], r["step"])]["gc" if r["probe"].startswith("gc") else "meshq"] = r
-    lines = ["| mesh | step | meshq peak MB | meshq added MB | gc peak MB | gc added MB | meshq / gc (added) | target ≤ 0.5 |",
-             "|" + "---|" * 8]
+    # "added" = peak − the input held throughout; "beyond results" also subtracts the bytes of the
+    # results themselves (the same for both: the API fixes their types).
+    lines = ["| mesh | step | meshq peak MB | meshq added MB | gc peak MB | gc added MB | meshq / gc (added) | "
+             "target ≤ 0.5 | results MB | meshq / gc (added beyond results) |",
+             "|" + "---|" * 10]
     for (mesh, step), pair in sorted(records.items()):
         q, g = pair.get("meshq", {}), pair.get("gc", {})
         ratio = q["added_peak_mb"] / g["added_peak_mb"] if "added_peak_mb" in q and "added_peak_mb" in g else None
-        lines.append("| %s | %s | %s | %s | %s | %s | %s | %s |" % (
+        results = q.get("results_mb") or 0
+        beyond = None
+        if results and ratio is not None:
+            beyond = (q["added_peak_mb"] - results) / (g["added_peak_mb"] - results)
+        lines.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
             mesh, step, fmt(q.get("peak_mb"), 4), fmt(q.get("added_peak_mb"), 4), fmt(g.get("peak_mb"), 4),
             fmt(g.get("added_peak_mb"), 4), fmt(ratio, 2), mark(ratio <= 0.5) if ratio is not None else
-            (q.get("error") or g.get("error") or "")))
+            (q.get("error") or g.get("error") or ""), fmt(results, 4) if results else "", fmt(beyond, 2)))
     return "\n".join(lines)
 
 
@@ -146,7 +153,7 @@ def scaling(results, csv_path):
                 continue
             lines.append("| %s | %s | " % (label, impl) + " | ".join(fmt(v) for v in values) + " |")
             for m, v in zip(meshes, values):
-                if v:
+                if v and tag != "meshq-1t":  # the plot: meshq as users run it (all threads) vs geometry-central
                     rows.append("%s %s,%d,%g" % (label, impl, faces_of(results, m), v))
     with open(csv_path, "w") as fh:
         fh.write("series,faces,ms\n" + "\n".join(rows) + "\n")
