@@ -8,8 +8,8 @@
 // faster than setFromTriplets: the per-face dense algebra dominates.)
 
 #include "operators/polygon_face.h"
-#include "utilities/parallel_for.h"
 #include "operators/sparse_storage.h"
+#include "utilities/parallel_for.h"
 
 #include <Eigen/SparseCore>
 
