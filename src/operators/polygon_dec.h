@@ -4,18 +4,19 @@
 
 #include "geometry/mesh_view.h"
 
-#include <Eigen/Core>
 #include <Eigen/SparseCore>
+
+#include <vector>
 
 namespace geometrycentral {
 namespace surface {
 
 // H×V: for each interior halfedge h, −1 at its tail and +1 at its tip.
-Eigen::SparseMatrix<double> assemblePolygonD0(const MeshView& m);
+void assemblePolygonD0(const MeshView& m, Eigen::SparseMatrix<double>& d0);
 // F×H: +1 for every side of every face (no orientation signs: each side belongs to one face).
-Eigen::SparseMatrix<double> assemblePolygonD1(const MeshView& m);
+void assemblePolygonD1(const MeshView& m, Eigen::SparseMatrix<double>& d1);
 // Σ_{f ∋ v} A_f / deg(f) for each vertex: the lumped polygon mass.
-Eigen::VectorXd polygonLumpedVertexAreas(const MeshView& m, const double* faceAreas);
+std::vector<double> polygonLumpedVertexAreas(const MeshView& m, const double* faceAreas);
 
 } // namespace surface
 } // namespace geometrycentral

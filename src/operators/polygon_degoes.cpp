@@ -1,50 +1,69 @@
-// de Goes et al. 2020 polygon operators: per-face matrices and their assembly.
+// de Goes et al. 2020 polygon operators: the per-face matrices (fixed-size for triangles and quads)
+// and their assembly.
 
 #include "operators/polygon_degoes.h"
 
 #include "geometrycentral/surface/polygon_mesh_helpers.h"
-#include "operators/polygon_assembly.h"
+#include "operators/polygon_face_blocks.h"
 
 #include <Eigen/Geometry>
 
 namespace geometrycentral {
 namespace surface {
 
-Eigen::MatrixXd polygonGradient(const Eigen::MatrixXd& X, const Eigen::Vector3d& n, double area) {
-  const size_t d = X.rows();
-  const Eigen::MatrixXd E = polygonDerivativeMatrix(d) * X;
-  return (1. / area) * bracket(n) * E.transpose() * polygonAveragingMatrix(d);
-}
+namespace {
 
-Eigen::MatrixXd polygonSharp(const Eigen::MatrixXd& X, const Eigen::Vector3d& n, double area) {
-  const size_t d = X.rows();
-  const Eigen::MatrixXd midpoints = polygonAveragingMatrix(d) * X;
+Eigen::Index previous(Eigen::Index i, Eigen::Index d) { return i == 0 ? d - 1 : i - 1; }
+Eigen::Index following(Eigen::Index i, Eigen::Index d) { return i + 1 == d ? 0 : i + 1; }
+
+// M = A UᵀU + λ PᵀP (see polygon_degoes.h).
+template <int D>
+SquareMatrix<D> innerProduct(const CornerMatrix<D>& X, const Eigen::Vector3d& n, double area, double lambda) {
+  const Eigen::Index d = X.rows();
   const Eigen::RowVector3d centroid = X.colwise().mean();
-  return (1. / area) * bracket(n) * (midpoints.rowwise() - centroid).transpose();
-}
-
-Eigen::MatrixXd polygonFlat(const Eigen::MatrixXd& X, const Eigen::Vector3d& n) {
-  const Eigen::MatrixXd E = polygonDerivativeMatrix(X.rows()) * X;
-  return E * (Eigen::Matrix3d::Identity() - n * n.transpose());
-}
-
-Eigen::MatrixXd polygonInnerProduct(const Eigen::MatrixXd& X, const Eigen::Vector3d& n, double area, double lambda) {
-  const Eigen::MatrixXd U = polygonSharp(X, n, area);
-  const Eigen::MatrixXd P = Eigen::MatrixXd::Identity(X.rows(), X.rows()) - polygonFlat(X, n) * U;
+  CornerMatrix<D> E(d, 3);
+  Eigen::Matrix<double, 3, D> U(3, d);
+  for (Eigen::Index i = 0; i < d; i++) {
+    const Eigen::Index j = following(i, d);
+    E.row(i) = X.row(j) - X.row(i);
+    const Eigen::RowVector3d midpoint = 0.5 * (X.row(i) + X.row(j));
+    U.col(i) = (1. / area) * n.cross((midpoint - centroid).transpose());
+  }
+  const CornerMatrix<D> V = E - (E * n) * n.transpose();
+  const SquareMatrix<D> P = SquareMatrix<D>::Identity(d, d) - V * U;
   return area * U.transpose() * U + lambda * P.transpose() * P;
 }
 
-Eigen::MatrixXd polygonLocalLaplacian(const Eigen::MatrixXd& X, const Eigen::Vector3d& n, double area, double lambda) {
-  const Eigen::MatrixXd D = polygonDerivativeMatrix(X.rows());
-  return D.transpose() * polygonInnerProduct(X, n, area, lambda) * D;
+// L = Dᵀ M D: (M D)(i, j) = M(i, j−1) − M(i, j) and L(i, j) = (M D)(i−1, j) − (M D)(i, j); L is
+// symmetric, so the lower half is mirrored.
+template <int D>
+SquareMatrix<D> localLaplacian(const SquareMatrix<D>& M) {
+  const Eigen::Index d = M.rows();
+  SquareMatrix<D> MD(d, d), L(d, d);
+  for (Eigen::Index j = 0; j < d; j++) {
+    for (Eigen::Index i = 0; i < d; i++) MD(i, j) = M(i, previous(j, d)) - M(i, j);
+  }
+  for (Eigen::Index j = 0; j < d; j++) {
+    for (Eigen::Index i = 0; i <= j; i++) L(i, j) = L(j, i) = MD(previous(i, d), j) - MD(i, j);
+  }
+  return L;
 }
 
+// Column j of face f's G: (1/2A) n × (p_{j+1} − p_{j−1}).
+Vector3 gradientColumn(const PolygonCorners& corners, const Vector3* positions, const Vector3& normal, double area,
+                       size_t f, size_t j) {
+  const uint32_t* vertex = corners.cornerVertex.data() + corners.faceStart[f];
+  const size_t d = corners.degree(f);
+  const Vector3 across = positions[vertex[following(j, d)]] - positions[vertex[previous(j, d)]];
+  return (0.5 / area) * cross(normal, across);
+}
+
+// S_i (polygon_degoes.h): vertex basis T carried into the plane of the face with normal n_f.
 Eigen::Matrix<double, 3, 2> vertexBasisInFacePlane(const Eigen::Vector3d& faceNormal, const Eigen::Vector3d& vertexNormal,
                                                    const std::array<Vector3, 2>& vertexBasis) {
   Eigen::Matrix<double, 3, 2> T;
   T.col(0) = toEigen(vertexBasis[0]);
   T.col(1) = toEigen(vertexBasis[1]);
-
   const double c = vertexNormal.dot(faceNormal);
   Eigen::Matrix3d Q;
   if (std::abs(c + 1.) < 1e-5) {
@@ -57,54 +76,59 @@ Eigen::Matrix<double, 3, 2> vertexBasisInFacePlane(const Eigen::Vector3d& faceNo
   return toFacePlane * Q * T;
 }
 
-namespace {
-
-// The connection Laplacian writes each d×d block entry and its conjugate transpose.
-size_t twiceSquareOfDegree(size_t degree) { return 2 * degree * degree; }
-
 } // namespace
 
-Eigen::SparseMatrix<double> assemblePolygonLaplacian(const MeshView& m, const Vector3* positions,
-                                                     const Vector3* faceNormals, const double* faceAreas,
-                                                     double lambda) {
-  return assemblePerFace<double>(
-      m, positions, m.nVertices, m.nVertices, squareOfDegree,
-      [&](size_t f, const PolygonFace& face, Eigen::Triplet<double>* out) {
-        writeBlock(out, face.vertices, face.vertices,
-                   polygonLocalLaplacian(face.X, toEigen(faceNormals[f]), faceAreas[f], lambda));
+void assemblePolygonLaplacian(const MeshView& m, const Vector3* positions, const Vector3* faceNormals,
+                              const double* faceAreas, double lambda, Eigen::SparseMatrix<double>& L) {
+  const PolygonCorners corners(m);
+  const FaceBlocks<double> blocks =
+      computeFaceBlocks<double>(corners, positions, squareOfDegree, [&](size_t f, const auto& X) {
+        return localLaplacian(innerProduct(X, toEigen(faceNormals[f]), faceAreas[f], lambda));
       });
+  assembleOnFaceVertices(corners, blocks, L);
 }
 
-Eigen::SparseMatrix<double> assemblePolygonGradient(const MeshView& m, const Vector3* positions,
-                                                    const Vector3* faceNormals, const double* faceAreas) {
-  return assemblePerFace<double>(m, positions, 3 * m.nFaces, m.nVertices, threeTimesDegree,
-                                 [&](size_t f, const PolygonFace& face, Eigen::Triplet<double>* out) {
-                                   const std::vector<size_t> rows = {3 * f, 3 * f + 1, 3 * f + 2};
-                                   writeBlock(out, rows, face.vertices,
-                                              polygonGradient(face.X, toEigen(faceNormals[f]), faceAreas[f]));
-                                 });
+void assemblePolygonGradient(const MeshView& m, const Vector3* positions, const Vector3* faceNormals,
+                             const double* faceAreas, Eigen::SparseMatrix<double>& G) {
+  const PolygonCorners corners(m);
+  assembleByColumns<double>(
+      3 * m.nFaces, m.nVertices,
+      [&](size_t v, auto emit) {
+        for (uint32_t k = corners.vertexStart[v]; k < corners.vertexStart[v + 1]; k++) {
+          const uint32_t c = corners.vertexCorners[k], f = corners.cornerFace[c];
+          const Vector3 g = gradientColumn(corners, positions, faceNormals[f], faceAreas[f], f, corners.slot(c));
+          emit(3 * size_t(f), g.x);
+          emit(3 * size_t(f) + 1, g.y);
+          emit(3 * size_t(f) + 2, g.z);
+        }
+      },
+      G);
 }
 
-Eigen::SparseMatrix<double> assemblePolygonDivergence(const MeshView& m, const Vector3* positions,
-                                                      const Vector3* faceNormals, const double* faceAreas) {
-  return assemblePerFace<double>(
-      m, positions, m.nVertices, 3 * m.nFaces, threeTimesDegree,
-      [&](size_t f, const PolygonFace& face, Eigen::Triplet<double>* out) {
-        const std::vector<size_t> cols = {3 * f, 3 * f + 1, 3 * f + 2};
-        Eigen::MatrixXd G = polygonGradient(face.X, toEigen(faceNormals[f]), faceAreas[f]);
-        writeBlock(out, face.vertices, cols, Eigen::MatrixXd(faceAreas[f] * G.transpose()));
-      });
+void assemblePolygonDivergence(const MeshView& m, const Vector3* positions, const Vector3* faceNormals,
+                               const double* faceAreas, Eigen::SparseMatrix<double>& divergence) {
+  const PolygonCorners corners(m);
+  assembleByColumns<double>(
+      m.nVertices, 3 * m.nFaces,
+      [&](size_t column, auto emit) {
+        const size_t f = column / 3, k = column % 3;
+        const uint32_t* vertex = corners.cornerVertex.data() + corners.faceStart[f];
+        for (size_t i = 0; i < corners.degree(f); i++) {
+          const Vector3 g = gradientColumn(corners, positions, faceNormals[f], faceAreas[f], f, i);
+          emit(vertex[i], faceAreas[f] * g[k]);
+        }
+      },
+      divergence);
 }
 
-Eigen::SparseMatrix<double> assemblePolygonInnerProduct(const MeshView& m, const Vector3* positions,
-                                                        const Vector3* faceNormals, const double* faceAreas,
-                                                        double lambda) {
-  return assemblePerFace<double>(
-      m, positions, m.nHalfedges, m.nHalfedges, squareOfDegree,
-      [&](size_t f, const PolygonFace& face, Eigen::Triplet<double>* out) {
-        writeBlock(out, face.halfedges, face.halfedges,
-                   polygonInnerProduct(face.X, toEigen(faceNormals[f]), faceAreas[f], lambda));
+void assemblePolygonInnerProduct(const MeshView& m, const Vector3* positions, const Vector3* faceNormals,
+                                 const double* faceAreas, double lambda, Eigen::SparseMatrix<double>& M) {
+  const PolygonCorners corners(m);
+  const FaceBlocks<double> blocks =
+      computeFaceBlocks<double>(corners, positions, squareOfDegree, [&](size_t f, const auto& X) {
+        return innerProduct(X, toEigen(faceNormals[f]), faceAreas[f], lambda);
       });
+  assembleOnFaceHalfedges(corners, m.nHalfedges, blocks, M);
 }
 
 void computeAreaWeightedVertexNormals(const MeshView& m, const Vector3* faceNormals, const double* faceAreas,
@@ -126,30 +150,35 @@ void computeAreaWeightedVertexNormals(const MeshView& m, const Vector3* faceNorm
 // columns lie in the face plane, T_f T_fᵀ G_f = G_f, and U_f D_f = −G_f, so
 // L̃ = R_fᵀ ((D_fᵀ M_f D_f) ⊗ I₂) R_f, whose block (i, j) is L_f(i, j) · S_iᵀ T_f T_fᵀ S_j
 // = L_f(i, j) · S_iᵀ S_j: the face frame drops out, so polygons need no face tangent basis.
-Eigen::SparseMatrix<std::complex<double>>
-assemblePolygonConnectionLaplacian(const MeshView& m, const Vector3* positions, const Vector3* faceNormals,
-                                   const double* faceAreas, double lambda, const Vector3* vertexNormals,
-                                   const std::array<Vector3, 2>* vertexBases) {
+// Face f's complex block C(i, j) = ½z_ij + ½conj(z_ji) collects both of its entries at (v_i, v_j).
+void assemblePolygonConnectionLaplacian(const MeshView& m, const Vector3* positions, const Vector3* faceNormals,
+                                        const double* faceAreas, double lambda, const Vector3* vertexNormals,
+                                        const std::array<Vector3, 2>* vertexBases,
+                                        Eigen::SparseMatrix<std::complex<double>>& L) {
   using Complex = std::complex<double>;
-  return assemblePerFace<Complex>(
-      m, positions, m.nVertices, m.nVertices, twiceSquareOfDegree,
-      [&](size_t f, const PolygonFace& face, Eigen::Triplet<Complex>* out) {
-        const size_t d = face.degree();
+  const PolygonCorners corners(m);
+  const FaceBlocks<Complex> blocks =
+      computeFaceBlocks<Complex>(corners, positions, squareOfDegree, [&](size_t f, const auto& X) {
+        constexpr int D = rowsOf<decltype(X)>;
+        constexpr int twiceD = D == Eigen::Dynamic ? Eigen::Dynamic : 2 * D;
+        const Eigen::Index d = X.rows();
         const Eigen::Vector3d n = toEigen(faceNormals[f]);
-        const Eigen::MatrixXd L = polygonLocalLaplacian(face.X, n, faceAreas[f], lambda);
-        std::vector<Eigen::Matrix<double, 3, 2>> S(d);
-        for (size_t i = 0; i < d; i++) {
-          size_t v = face.vertices[i];
-          S[i] = vertexBasisInFacePlane(n, toEigen(vertexNormals[v]), vertexBases[v]);
+        const SquareMatrix<D> Lf = localLaplacian(innerProduct(X, n, faceAreas[f], lambda));
+        const uint32_t* vertex = corners.cornerVertex.data() + corners.faceStart[f];
+        Eigen::Matrix<double, 3, twiceD> S(3, 2 * d); // columns 2i, 2i + 1: S_i
+        for (Eigen::Index i = 0; i < d; i++) {
+          S.template middleCols<2>(2 * i) =
+              vertexBasisInFacePlane(n, toEigen(vertexNormals[vertex[i]]), vertexBases[vertex[i]]);
         }
-        for (size_t j = 0; j < d; j++) {
-          for (size_t i = 0; i < d; i++) {
-            Complex z = L(i, j) * Complex(S[i].col(0).dot(S[j].col(0)), S[i].col(1).dot(S[j].col(0)));
-            *out++ = Eigen::Triplet<Complex>(face.vertices[i], face.vertices[j], 0.5 * z);
-            *out++ = Eigen::Triplet<Complex>(face.vertices[j], face.vertices[i], 0.5 * std::conj(z));
-          }
+        const Eigen::Matrix<double, twiceD, twiceD> gram = S.transpose() * S;
+        auto z = [&](Eigen::Index i, Eigen::Index j) { return Lf(i, j) * Complex(gram(2 * i, 2 * j), gram(2 * i + 1, 2 * j)); };
+        Eigen::Matrix<Complex, D, D> C(d, d);
+        for (Eigen::Index j = 0; j < d; j++) {
+          for (Eigen::Index i = 0; i < d; i++) C(i, j) = 0.5 * z(i, j) + 0.5 * std::conj(z(j, i));
         }
+        return C;
       });
+  assembleOnFaceVertices(corners, blocks, L);
 }
 
 } // namespace surface

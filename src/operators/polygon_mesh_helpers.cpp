@@ -3,12 +3,12 @@
 #include "geometrycentral/surface/polygon_mesh_helpers.h"
 
 #include "geometrycentral/surface/surface_mesh.h"
-#include "operators/polygon_face.h"
 
 namespace geometrycentral {
 namespace surface {
 
-Eigen::MatrixXd polygonAveragingMatrix(size_t degree) {
+Eigen::MatrixXd polygonAveragingMatrix(const Face& f) {
+  const size_t degree = f.degree();
   Eigen::MatrixXd A = Eigen::MatrixXd::Zero(degree, degree);
   for (size_t i = 0; i < degree; i++) {
     A(i, i) = 0.5;
@@ -17,7 +17,8 @@ Eigen::MatrixXd polygonAveragingMatrix(size_t degree) {
   return A;
 }
 
-Eigen::MatrixXd polygonDerivativeMatrix(size_t degree) {
+Eigen::MatrixXd polygonDerivativeMatrix(const Face& f) {
+  const size_t degree = f.degree();
   Eigen::MatrixXd D = Eigen::MatrixXd::Zero(degree, degree);
   for (size_t i = 0; i < degree; i++) {
     D(i, i) = -1.;
@@ -25,9 +26,6 @@ Eigen::MatrixXd polygonDerivativeMatrix(size_t degree) {
   }
   return D;
 }
-
-Eigen::MatrixXd polygonAveragingMatrix(const Face& f) { return polygonAveragingMatrix(f.degree()); }
-Eigen::MatrixXd polygonDerivativeMatrix(const Face& f) { return polygonDerivativeMatrix(f.degree()); }
 
 Eigen::Matrix3d bracket(const Eigen::Vector3d& n) {
   Eigen::Matrix3d B;

@@ -24,20 +24,20 @@ void EmbeddedGeometryInterface::computeVirtualRefinementAreaWeights() {
 
 void EmbeddedGeometryInterface::computeSimplePolygonLaplacian() {
   virtualRefinementAreaWeightsQ.ensureHave();
-  simplePolygonLaplacian = assembleVirtualRefinementLaplacian(MeshView(mesh), vertexPositions.raw().data(),
-                                                              virtualRefinementAreaWeights.raw().data());
+  assembleVirtualRefinementLaplacian(MeshView(mesh), vertexPositions.raw().data(),
+                                     virtualRefinementAreaWeights.raw().data(), simplePolygonLaplacian);
 }
 
 void EmbeddedGeometryInterface::computeSimplePolygonVertexGalerkinMassMatrix() {
   virtualRefinementAreaWeightsQ.ensureHave();
-  simplePolygonVertexGalerkinMassMatrix = assembleVirtualRefinementGalerkinMass(
-      MeshView(mesh), vertexPositions.raw().data(), virtualRefinementAreaWeights.raw().data());
+  assembleVirtualRefinementGalerkinMass(MeshView(mesh), vertexPositions.raw().data(),
+                                        virtualRefinementAreaWeights.raw().data(), simplePolygonVertexGalerkinMassMatrix);
 }
 
 void EmbeddedGeometryInterface::computeSimplePolygonVertexLumpedMassMatrix() {
   virtualRefinementAreaWeightsQ.ensureHave();
-  simplePolygonVertexLumpedMassMatrix = assembleVirtualRefinementLumpedMass(
-      MeshView(mesh), vertexPositions.raw().data(), virtualRefinementAreaWeights.raw().data());
+  assembleVirtualRefinementLumpedMass(MeshView(mesh), vertexPositions.raw().data(),
+                                      virtualRefinementAreaWeights.raw().data(), simplePolygonVertexLumpedMassMatrix);
 }
 
 // ---- de Goes et al.
@@ -46,30 +46,30 @@ void EmbeddedGeometryInterface::computePolygonLaplacian() {
   vertexPositionsQ.ensureHave();
   faceNormalsQ.ensureHave();
   faceAreasQ.ensureHave();
-  polygonLaplacian = assemblePolygonLaplacian(MeshView(mesh), vertexPositions.raw().data(), faceNormals.raw().data(),
-                                              faceAreas.raw().data(), polygonLambda);
+  assemblePolygonLaplacian(MeshView(mesh), vertexPositions.raw().data(), faceNormals.raw().data(),
+                           faceAreas.raw().data(), polygonLambda, polygonLaplacian);
 }
 
 void EmbeddedGeometryInterface::computePolygonGradientMatrix() {
   vertexPositionsQ.ensureHave();
   faceNormalsQ.ensureHave();
   faceAreasQ.ensureHave();
-  polygonGradientMatrix = assemblePolygonGradient(MeshView(mesh), vertexPositions.raw().data(),
-                                                  faceNormals.raw().data(), faceAreas.raw().data());
+  assemblePolygonGradient(MeshView(mesh), vertexPositions.raw().data(), faceNormals.raw().data(),
+                          faceAreas.raw().data(), polygonGradientMatrix);
 }
 
 void EmbeddedGeometryInterface::computePolygonDivergenceMatrix() {
   vertexPositionsQ.ensureHave();
   faceNormalsQ.ensureHave();
   faceAreasQ.ensureHave();
-  polygonDivergenceMatrix = assemblePolygonDivergence(MeshView(mesh), vertexPositions.raw().data(),
-                                                      faceNormals.raw().data(), faceAreas.raw().data());
+  assemblePolygonDivergence(MeshView(mesh), vertexPositions.raw().data(), faceNormals.raw().data(),
+                            faceAreas.raw().data(), polygonDivergenceMatrix);
 }
 
 void EmbeddedGeometryInterface::computePolygonVertexLumpedMassMatrix() {
   faceAreasQ.ensureHave();
-  const Eigen::VectorXd vertexAreas = polygonLumpedVertexAreas(MeshView(mesh), faceAreas.raw().data());
-  polygonVertexLumpedMassMatrix = diagonalMatrix(vertexAreas.data(), vertexAreas.size());
+  const std::vector<double> vertexAreas = polygonLumpedVertexAreas(MeshView(mesh), faceAreas.raw().data());
+  diagonalMatrix(vertexAreas.data(), vertexAreas.size(), polygonVertexLumpedMassMatrix);
 }
 
 void EmbeddedGeometryInterface::computePolygonVertexNormals() {
@@ -88,9 +88,9 @@ void EmbeddedGeometryInterface::computePolygonVertexConnectionLaplacian() {
   faceAreasQ.ensureHave();
   polygonVertexNormalsQ.ensureHave();
   vertexTangentBasisQ.ensureHave();
-  polygonVertexConnectionLaplacian = assemblePolygonConnectionLaplacian(
-      MeshView(mesh), vertexPositions.raw().data(), faceNormals.raw().data(), faceAreas.raw().data(), polygonLambda,
-      polygonVertexNormals.raw().data(), vertexTangentBasis.raw().data());
+  assemblePolygonConnectionLaplacian(MeshView(mesh), vertexPositions.raw().data(), faceNormals.raw().data(),
+                                     faceAreas.raw().data(), polygonLambda, polygonVertexNormals.raw().data(),
+                                     vertexTangentBasis.raw().data(), polygonVertexConnectionLaplacian);
 }
 
 void EmbeddedGeometryInterface::computePolygonDECOperators() {
@@ -99,18 +99,18 @@ void EmbeddedGeometryInterface::computePolygonDECOperators() {
   faceAreasQ.ensureHave();
   const MeshView m(mesh);
 
-  polygonD0 = assemblePolygonD0(m);
-  polygonD1 = assemblePolygonD1(m);
+  assemblePolygonD0(m, polygonD0);
+  assemblePolygonD1(m, polygonD1);
 
-  const Eigen::VectorXd vertexAreas = polygonLumpedVertexAreas(m, faceAreas.raw().data());
-  polygonHodge0 = diagonalMatrix(vertexAreas.data(), m.nVertices);
-  polygonHodge0Inverse = reciprocalDiagonalMatrix(vertexAreas.data(), m.nVertices);
+  const std::vector<double> vertexAreas = polygonLumpedVertexAreas(m, faceAreas.raw().data());
+  diagonalMatrix(vertexAreas.data(), m.nVertices, polygonHodge0);
+  reciprocalDiagonalMatrix(vertexAreas.data(), m.nVertices, polygonHodge0Inverse);
 
-  polygonHodge1 = assemblePolygonInnerProduct(m, vertexPositions.raw().data(), faceNormals.raw().data(),
-                                              faceAreas.raw().data(), polygonLambda);
+  assemblePolygonInnerProduct(m, vertexPositions.raw().data(), faceNormals.raw().data(), faceAreas.raw().data(),
+                              polygonLambda, polygonHodge1);
 
-  polygonHodge2 = reciprocalDiagonalMatrix(faceAreas.raw().data(), m.nFaces);
-  polygonHodge2Inverse = diagonalMatrix(faceAreas.raw().data(), m.nFaces);
+  reciprocalDiagonalMatrix(faceAreas.raw().data(), m.nFaces, polygonHodge2);
+  diagonalMatrix(faceAreas.raw().data(), m.nFaces, polygonHodge2Inverse);
 }
 
 } // namespace surface

@@ -1,9 +1,10 @@
-// Bunge et al. 2020 virtual refinement: the virtual vertex, the per-face fan matrices and their assembly.
+// Bunge et al. 2020 virtual refinement: the virtual vertex, the per-face fan matrices (fixed-size for
+// triangles and quads) and their assembly.
 
 #include "operators/polygon_virtual_refinement.h"
 
 #include "geometrycentral/surface/polygon_mesh_helpers.h"
-#include "operators/polygon_assembly.h"
+#include "operators/polygon_face_blocks.h"
 
 #include <Eigen/Geometry>
 #include <Eigen/QR>
@@ -21,29 +22,6 @@ Eigen::Vector3d leastNormSolution(const Eigen::Matrix3d& M, const Eigen::Vector3
   Eigen::JacobiSVD<Eigen::Matrix3d> svd(M, Eigen::ComputeFullU | Eigen::ComputeFullV);
   svd.setThreshold(1e-12);
   return svd.solve(rhs);
-}
-
-// The virtual vertex of relative positions X: Σ w_i X.row(i).
-Eigen::RowVector3d virtualVertex(const Eigen::MatrixXd& X, const Eigen::VectorXd& w) { return w.transpose() * X; }
-
-// Calls triangle(i, j, pi, pj) for each fan triangle (p_i, p_{i+1}, x) with j = i+1 mod d; the
-// virtual vertex is local node d.
-template <typename TriangleFn>
-void forEachFanTriangle(const Eigen::MatrixXd& X, TriangleFn triangle) {
-  const Eigen::Index d = X.rows();
-  for (Eigen::Index i = 0; i < d; i++) {
-    Eigen::Index j = (i + 1) % d;
-    triangle(i, j, Eigen::Vector3d(X.row(i).transpose()), Eigen::Vector3d(X.row(j).transpose()));
-  }
-}
-
-// Pᵀ F P with P = [I_d; wᵀ]: F is (d+1)×(d+1) on the corners and the virtual vertex.
-Eigen::MatrixXd prolongate(const Eigen::MatrixXd& fan, const Eigen::VectorXd& w) {
-  const Eigen::Index d = w.size();
-  Eigen::MatrixXd P(d + 1, d);
-  P.topRows(d).setIdentity();
-  P.row(d) = w.transpose();
-  return P.transpose() * fan * P;
 }
 
 } // namespace
@@ -82,90 +60,125 @@ Eigen::VectorXd simplePolygonVirtualVertex(const Eigen::MatrixXd& poly) {
   return Eigen::VectorXd::Constant(d, 1. / double(d)) + qr.householderQ() * r;
 }
 
-Eigen::MatrixXd virtualRefinementStiffness(const Eigen::MatrixXd& X, const Eigen::VectorXd& w) {
-  const Eigen::Index d = X.rows();
-  const Eigen::Vector3d x = virtualVertex(X, w).transpose();
-  Eigen::MatrixXd fan = Eigen::MatrixXd::Zero(d + 1, d + 1);
-  forEachFanTriangle(X, [&](Eigen::Index i, Eigen::Index j, const Eigen::Vector3d& pi, const Eigen::Vector3d& pj) {
-    const double doubleArea = (pj - pi).cross(x - pi).norm();
-    if (doubleArea <= 1e-7) return;
-    // Edge (a, b) opposite corner o gets ½cot θ_o = (p_a − p_o)·(p_b − p_o) / (2 · doubleArea).
-    const Eigen::Index node[3] = {i, j, d};
-    const Eigen::Vector3d pos[3] = {pi, pj, x};
-    for (int o = 0; o < 3; o++) {
-      int a = (o + 1) % 3, b = (o + 2) % 3;
-      double weight = (pos[a] - pos[o]).dot(pos[b] - pos[o]) / (2. * doubleArea);
-      fan(node[a], node[a]) += weight;
-      fan(node[b], node[b]) += weight;
-      fan(node[a], node[b]) -= weight;
-      fan(node[b], node[a]) -= weight;
-    }
-  });
-  return prolongate(fan, w);
-}
-
-Eigen::MatrixXd virtualRefinementMass(const Eigen::MatrixXd& X, const Eigen::VectorXd& w) {
-  const Eigen::Index d = X.rows();
-  const Eigen::Vector3d x = virtualVertex(X, w).transpose();
-  Eigen::MatrixXd fan = Eigen::MatrixXd::Zero(d + 1, d + 1);
-  forEachFanTriangle(X, [&](Eigen::Index i, Eigen::Index j, const Eigen::Vector3d& pi, const Eigen::Vector3d& pj) {
-    const double area = 0.5 * (pj - pi).cross(x - pi).norm();
-    const Eigen::Index node[3] = {i, j, d};
-    for (int a = 0; a < 3; a++) {
-      for (int b = 0; b < 3; b++) fan(node[a], node[b]) += (a == b ? area / 6. : area / 12.);
-    }
-  });
-  return prolongate(fan, w);
-}
-
 namespace {
 
+template <int D>
+constexpr int withVirtualVertex = D == Eigen::Dynamic ? Eigen::Dynamic : D + 1;
+
 // The weights of face f, corner by corner.
-Eigen::VectorXd faceWeights(const PolygonFace& face, const double* weights) {
-  Eigen::VectorXd w(face.degree());
-  for (size_t i = 0; i < face.degree(); i++) w[i] = weights[face.halfedges[i]];
+template <int D>
+CornerVector<D> faceWeights(const PolygonCorners& corners, const double* weights, size_t f, Eigen::Index d) {
+  CornerVector<D> w(d);
+  const uint32_t* side = corners.cornerHalfedge.data() + corners.faceStart[f];
+  for (Eigen::Index i = 0; i < d; i++) w[i] = weights[side[i]];
   return w;
+}
+
+// Pᵀ F P with P = [I_d; wᵀ] (see polygon_virtual_refinement.h); node d of F is the virtual vertex.
+template <int D>
+SquareMatrix<D> prolongate(const SquareMatrix<withVirtualVertex<D>>& F, const CornerVector<D>& w) {
+  const Eigen::Index d = w.size();
+  SquareMatrix<D> S(d, d);
+  for (Eigen::Index b = 0; b < d; b++) {
+    for (Eigen::Index a = 0; a < d; a++) S(a, b) = F(a, b) + w[a] * F(d, b) + F(a, d) * w[b] + w[a] * w[b] * F(d, d);
+  }
+  return S;
+}
+
+// Calls triangle(node, pos) for each fan triangle (p_i, p_{i+1}, x): node = {i, i+1 mod d, d}.
+template <int D, typename TriangleFn>
+void forEachFanTriangle(const CornerMatrix<D>& X, const Eigen::Vector3d& x, TriangleFn triangle) {
+  const Eigen::Index d = X.rows();
+  for (Eigen::Index i = 0; i < d; i++) {
+    const Eigen::Index j = i + 1 == d ? 0 : i + 1;
+    const Eigen::Index node[3] = {i, j, d};
+    const Eigen::Vector3d pos[3] = {X.row(i).transpose(), X.row(j).transpose(), x};
+    triangle(node, pos);
+  }
+}
+
+template <int D>
+SquareMatrix<D> fanStiffness(const CornerMatrix<D>& X, const CornerVector<D>& w) {
+  const Eigen::Index d = X.rows();
+  const Eigen::Vector3d x = X.transpose() * w;
+  SquareMatrix<withVirtualVertex<D>> F = SquareMatrix<withVirtualVertex<D>>::Zero(d + 1, d + 1);
+  forEachFanTriangle(X, x, [&](const Eigen::Index* node, const Eigen::Vector3d* pos) {
+    const double doubleArea = (pos[1] - pos[0]).cross(pos[2] - pos[0]).norm();
+    if (doubleArea <= 1e-7) return;
+    // Edge (a, b) opposite corner o gets ½cot θ_o = (p_a − p_o)·(p_b − p_o) / (2 · doubleArea).
+    for (int o = 0; o < 3; o++) {
+      const int a = (o + 1) % 3, b = (o + 2) % 3;
+      const double weight = (pos[a] - pos[o]).dot(pos[b] - pos[o]) / (2. * doubleArea);
+      F(node[a], node[a]) += weight;
+      F(node[b], node[b]) += weight;
+      F(node[a], node[b]) -= weight;
+      F(node[b], node[a]) -= weight;
+    }
+  });
+  return prolongate<D>(F, w);
+}
+
+template <int D>
+SquareMatrix<D> fanMass(const CornerMatrix<D>& X, const CornerVector<D>& w) {
+  const Eigen::Index d = X.rows();
+  const Eigen::Vector3d x = X.transpose() * w;
+  SquareMatrix<withVirtualVertex<D>> F = SquareMatrix<withVirtualVertex<D>>::Zero(d + 1, d + 1);
+  forEachFanTriangle(X, x, [&](const Eigen::Index* node, const Eigen::Vector3d* pos) {
+    const double area = 0.5 * (pos[1] - pos[0]).cross(pos[2] - pos[0]).norm();
+    for (int a = 0; a < 3; a++) {
+      for (int b = 0; b < 3; b++) F(node[a], node[b]) += (a == b ? area / 6. : area / 12.);
+    }
+  });
+  return prolongate<D>(F, w);
 }
 
 } // namespace
 
 void computeVirtualVertexWeights(const MeshView& m, const Vector3* positions, double* weights) {
-#pragma omp parallel if (m.nFaces >= kMinParallelIterations)
-  {
-    PolygonFace face;
-#pragma omp for schedule(static)
-    for (long long f = 0; f < static_cast<long long>(m.nFaces); f++) {
-      gatherPolygonFace(m, positions, f, face);
-      Eigen::VectorXd w = simplePolygonVirtualVertex(face.X);
-      for (size_t i = 0; i < face.degree(); i++) weights[face.halfedges[i]] = w[i];
+  const PolygonCorners corners(m);
+  forEachPolygonFace(corners, positions, [&](size_t f, const auto& X) {
+    const uint32_t* side = corners.cornerHalfedge.data() + corners.faceStart[f];
+    if (X.rows() == 3) {
+      for (int i = 0; i < 3; i++) weights[side[i]] = 1. / 3.;
+      return;
     }
-  }
-}
-
-Eigen::SparseMatrix<double> assembleVirtualRefinementLaplacian(const MeshView& m, const Vector3* positions,
-                                                               const double* weights) {
-  return assemblePerFace<double>(m, positions, m.nVertices, m.nVertices, squareOfDegree,
-                                 [&](size_t, const PolygonFace& face, Eigen::Triplet<double>* out) {
-                                   writeBlock(out, face.vertices, face.vertices,
-                                              virtualRefinementStiffness(face.X, faceWeights(face, weights)));
-                                 });
-}
-
-Eigen::SparseMatrix<double> assembleVirtualRefinementGalerkinMass(const MeshView& m, const Vector3* positions,
-                                                                  const double* weights) {
-  return assemblePerFace<double>(m, positions, m.nVertices, m.nVertices, squareOfDegree,
-                                 [&](size_t, const PolygonFace& face, Eigen::Triplet<double>* out) {
-                                   writeBlock(out, face.vertices, face.vertices,
-                                              virtualRefinementMass(face.X, faceWeights(face, weights)));
-                                 });
-}
-
-Eigen::SparseMatrix<double> assembleVirtualRefinementLumpedMass(const MeshView& m, const Vector3* positions,
-                                                                const double* weights) {
-  return assemblePerFaceDiagonal(m, positions, [&](size_t, const PolygonFace& face, double* out) {
-    const Eigen::VectorXd rowSums = virtualRefinementMass(face.X, faceWeights(face, weights)).rowwise().sum();
-    for (size_t i = 0; i < face.degree(); i++) out[i] = rowSums[i];
+    const Eigen::VectorXd w = simplePolygonVirtualVertex(Eigen::MatrixXd(X));
+    for (Eigen::Index i = 0; i < X.rows(); i++) weights[side[i]] = w[i];
   });
+}
+
+void assembleVirtualRefinementLaplacian(const MeshView& m, const Vector3* positions, const double* weights,
+                                        Eigen::SparseMatrix<double>& L) {
+  const PolygonCorners corners(m);
+  const FaceBlocks<double> blocks =
+      computeFaceBlocks<double>(corners, positions, squareOfDegree, [&](size_t f, const auto& X) {
+        constexpr int D = rowsOf<decltype(X)>;
+        return fanStiffness<D>(X, faceWeights<D>(corners, weights, f, X.rows()));
+      });
+  assembleOnFaceVertices(corners, blocks, L);
+}
+
+void assembleVirtualRefinementGalerkinMass(const MeshView& m, const Vector3* positions, const double* weights,
+                                           Eigen::SparseMatrix<double>& M) {
+  const PolygonCorners corners(m);
+  const FaceBlocks<double> blocks =
+      computeFaceBlocks<double>(corners, positions, squareOfDegree, [&](size_t f, const auto& X) {
+        constexpr int D = rowsOf<decltype(X)>;
+        return fanMass<D>(X, faceWeights<D>(corners, weights, f, X.rows()));
+      });
+  assembleOnFaceVertices(corners, blocks, M);
+}
+
+void assembleVirtualRefinementLumpedMass(const MeshView& m, const Vector3* positions, const double* weights,
+                                         Eigen::SparseMatrix<double>& M) {
+  const PolygonCorners corners(m);
+  // One row sum per corner, so face f's block starts at its first corner.
+  const FaceBlocks<double> rowSums =
+      computeFaceBlocks<double>(corners, positions, [](size_t degree) { return degree; }, [&](size_t f, const auto& X) {
+        constexpr int D = rowsOf<decltype(X)>;
+        return CornerVector<D>(fanMass<D>(X, faceWeights<D>(corners, weights, f, X.rows())).rowwise().sum());
+      });
+  assembleCornerSumDiagonal(corners, [&](uint32_t c) { return rowSums.values[c]; }, M);
 }
 
 } // namespace surface

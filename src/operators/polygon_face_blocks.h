@@ -1,0 +1,107 @@
+#pragma once
+// Polygon operators as sums of per-face dense blocks, assembled straight into compressed columns.
+//
+// First every face's block is computed, in parallel, into its own slice of one buffer; then each
+// column of the result gathers the entries of the faces it meets, through the corner table
+// (column_assembly.h). No triplet list: the transient memory is the blocks themselves. Entries
+// that several faces share are summed in face order, as setFromTriplets would sum a triplet list
+// written face by face.
+
+#include "operators/column_assembly.h"
+#include "operators/diagonal_matrices.h"
+#include "operators/polygon_corners.h"
+#include "utilities/fresh_buffer.h"
+
+#include <Eigen/SparseCore>
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace geometrycentral {
+namespace surface {
+
+// One dense block per face, column-major, one after another.
+template <typename T>
+struct FaceBlocks {
+  std::vector<size_t> start; // F + 1: face f's block is values[start[f] .. start[f + 1])
+  FreshBuffer<T> values;
+  const T* block(size_t f) const { return values.get() + start[f]; }
+};
+
+// blockSize(d): the entries of a degree-d face's block; kernel(f, X) returns it as an Eigen
+// matrix (X as in forEachPolygonFace).
+template <typename T, typename SizeF, typename Kernel>
+FaceBlocks<T> computeFaceBlocks(const PolygonCorners& corners, const Vector3* positions, SizeF blockSize,
+                                Kernel kernel) {
+  FaceBlocks<T> blocks;
+  blocks.start.resize(corners.nFaces + 1);
+  blocks.start[0] = 0;
+  for (size_t f = 0; f < corners.nFaces; f++) blocks.start[f + 1] = blocks.start[f] + blockSize(corners.degree(f));
+  blocks.values = allocateFresh<T>(blocks.start[corners.nFaces]);
+  forEachPolygonFace(corners, positions, [&](size_t f, const auto& X) {
+    const auto block = kernel(f, X);
+    T* out = blocks.values.get() + blocks.start[f];
+    for (Eigen::Index k = 0; k < block.size(); k++) out[k] = block.data()[k];
+  });
+  return blocks;
+}
+
+inline size_t squareOfDegree(size_t degree) { return degree * degree; }
+
+// V×V Σ_f B_f, B_f d×d on the face's corners: entry (v_i, v_j) gets B_f(i, j).
+template <typename T>
+void assembleOnFaceVertices(const PolygonCorners& corners, const FaceBlocks<T>& blocks,
+                            Eigen::SparseMatrix<T>& matrix) {
+  assembleByColumns<T>(
+      corners.nVertices, corners.nVertices,
+      [&](size_t v, auto emit) {
+        for (uint32_t k = corners.vertexStart[v]; k < corners.vertexStart[v + 1]; k++) {
+          const uint32_t c = corners.vertexCorners[k], f = corners.cornerFace[c];
+          const size_t d = corners.degree(f), j = c - corners.faceStart[f];
+          const uint32_t* vertex = corners.cornerVertex.data() + corners.faceStart[f];
+          const T* column = blocks.block(f) + j * d;
+          for (size_t i = 0; i < d; i++) emit(vertex[i], column[i]);
+        }
+      },
+      matrix);
+}
+
+// H×H Σ_f B_f, B_f d×d on the face's sides (halfedges); exterior halfedges get nothing.
+template <typename T>
+void assembleOnFaceHalfedges(const PolygonCorners& corners, size_t nHalfedges, const FaceBlocks<T>& blocks,
+                             Eigen::SparseMatrix<T>& matrix) {
+  std::vector<uint32_t> cornerOf(nHalfedges, UINT32_MAX);
+  for (size_t c = 0; c < corners.nCorners(); c++) cornerOf[corners.cornerHalfedge[c]] = static_cast<uint32_t>(c);
+  assembleByColumns<T>(
+      nHalfedges, nHalfedges,
+      [&](size_t h, auto emit) {
+        const uint32_t c = cornerOf[h];
+        if (c == UINT32_MAX) return;
+        const uint32_t f = corners.cornerFace[c];
+        const size_t d = corners.degree(f), j = c - corners.faceStart[f];
+        const uint32_t* side = corners.cornerHalfedge.data() + corners.faceStart[f];
+        const T* column = blocks.block(f) + j * d;
+        for (size_t i = 0; i < d; i++) emit(side[i], column[i]);
+      },
+      matrix);
+}
+
+// diag(Σ_{corners c at v} value(c)), summed in face order from −0 (so a single value is kept bit
+// for bit). Every vertex has a corner: the mesh constructors reject unreferenced vertices.
+template <typename ValueF>
+void assembleCornerSumDiagonal(const PolygonCorners& corners, ValueF value, Eigen::SparseMatrix<double>& matrix) {
+  diagonalMatrixFrom(
+      corners.nVertices,
+      [&](size_t v) {
+        double sum = -0.;
+        for (uint32_t k = corners.vertexStart[v]; k < corners.vertexStart[v + 1]; k++) {
+          sum += value(corners.vertexCorners[k]);
+        }
+        return sum;
+      },
+      matrix);
+}
+
+} // namespace surface
+} // namespace geometrycentral
