@@ -33,6 +33,15 @@ struct MeshView {
         implicitTwin(mesh.usesImplicitTwin()), allTriangles(mesh.nInteriorHalfedges() == 3 * mesh.nFaces()) {}
 
   size_t tail(size_t h) const { return heVertex[h]; }
+  size_t faceDegree(size_t f) const {
+    if (allTriangles) return 3;
+    size_t degree = 0, h = fHalfedge[f];
+    do {
+      degree++;
+      h = heNext[h];
+    } while (h != fHalfedge[f]);
+    return degree;
+  }
   // On a manifold mesh the twin's tail (h ^ 1 sits beside h in memory) saves a dependent load.
   size_t tip(size_t h) const { return implicitTwin ? heVertex[h ^ 1] : heVertex[heNext[h]]; }
   size_t edge(size_t h) const { return implicitTwin ? h >> 1 : heEdge[h]; }

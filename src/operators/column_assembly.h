@@ -3,7 +3,7 @@
 //
 // entries(c, emit) calls emit(row, value) for every contribution to column c, rows in any order.
 // Contributions to the same row are summed in the order emitted; zeros are stored. Each column is
-// sorted by row (stably, so that order is kept) in a small per-thread buffer. Two passes over the
+// reduced to its distinct rows in a small per-thread buffer (detail::reduceColumn). Two passes over the
 // columns, one sizing them and one filling them; the sizing pass ignores the values, which the
 // compiler then does not compute. Columns are independent and processed in parallel, so the
 // result is bitwise identical for any thread count.
@@ -13,6 +13,7 @@
 
 #include <Eigen/SparseCore>
 
+#include <algorithm>
 #include <cstddef>
 #include <limits>
 #include <stdexcept>
@@ -23,16 +24,45 @@ namespace geometrycentral {
 namespace surface {
 
 namespace detail {
-// Stable insertion sort by `key`: columns hold a few dozen entries at most.
-template <typename Item, typename Key>
-void sortColumn(std::vector<Item>& items, Key key) {
-  for (size_t i = 1; i < items.size(); i++) {
-    Item item = items[i];
-    size_t j = i;
-    for (; j > 0 && key(items[j - 1]) > key(item); j--) items[j] = items[j - 1];
-    items[j] = item;
+
+// Reduces one column's contributions (emission order) to its distinct rows, each with the sum of
+// its contributions in emission order, sorted by row; returns the number of distinct rows, which
+// are left at the front. rowOf(item) is the row; add(into, item) sums. Columns are usually a few
+// dozen contributions to a handful of rows, so each one is matched by a linear search of the rows
+// found so far; long columns (high-valence vertices) use a stable sort instead.
+template <typename Item, typename RowF, typename AddF>
+size_t reduceColumn(std::vector<Item>& items, RowF rowOf, AddF add) {
+  const size_t n = items.size();
+  size_t distinct = 0;
+  if (n <= 64) {
+    for (size_t i = 0; i < n; i++) {
+      size_t k = 0;
+      while (k < distinct && rowOf(items[k]) != rowOf(items[i])) k++;
+      if (k < distinct) {
+        add(items[k], items[i]);
+      } else {
+        items[distinct++] = items[i];
+      }
+    }
+    for (size_t i = 1; i < distinct; i++) { // insertion sort of the distinct rows
+      Item item = items[i];
+      size_t j = i;
+      for (; j > 0 && rowOf(items[j - 1]) > rowOf(item); j--) items[j] = items[j - 1];
+      items[j] = item;
+    }
+    return distinct;
   }
+  std::stable_sort(items.begin(), items.end(), [&](const Item& a, const Item& b) { return rowOf(a) < rowOf(b); });
+  for (size_t i = 0; i < n; i++) {
+    if (distinct > 0 && rowOf(items[distinct - 1]) == rowOf(items[i])) {
+      add(items[distinct - 1], items[i]);
+    } else {
+      items[distinct++] = items[i];
+    }
+  }
+  return distinct;
 }
+
 } // namespace detail
 
 template <typename T, typename EntriesF>
@@ -53,10 +83,8 @@ void assembleByColumns(size_t nRows, size_t nCols, EntriesF entries, Eigen::Spar
     for (long long c = 0; c < static_cast<long long>(nCols); c++) {
       rows.clear();
       entries(static_cast<size_t>(c), [&](size_t row, const T&) { rows.push_back(row); });
-      detail::sortColumn(rows, [](size_t row) { return row; });
-      StorageIndex distinct = 0;
-      for (size_t i = 0; i < rows.size(); i++) distinct += (i == 0 || rows[i] != rows[i - 1]);
-      outer[c + 1] = distinct;
+      outer[c + 1] = static_cast<StorageIndex>(
+          detail::reduceColumn(rows, [](size_t row) { return row; }, [](size_t&, size_t) {}));
     }
   }
   outer[0] = 0;
@@ -79,15 +107,13 @@ void assembleByColumns(size_t nRows, size_t nCols, EntriesF entries, Eigen::Spar
     for (long long c = 0; c < static_cast<long long>(nCols); c++) {
       column.clear();
       entries(static_cast<size_t>(c), [&](size_t row, const T& value) { column.emplace_back(row, value); });
-      detail::sortColumn(column, [](const std::pair<size_t, T>& entry) { return entry.first; });
-      StorageIndex pos = outer[c];
-      for (size_t i = 0; i < column.size(); i++) {
-        if (i > 0 && column[i].first == column[i - 1].first) {
-          values[pos - 1] += column[i].second;
-        } else {
-          inner[pos] = static_cast<StorageIndex>(column[i].first);
-          values[pos++] = column[i].second;
-        }
+      using Entry = std::pair<size_t, T>;
+      const size_t distinct = detail::reduceColumn(
+          column, [](const Entry& entry) { return entry.first; },
+          [](Entry& into, const Entry& entry) { into.second += entry.second; });
+      for (size_t i = 0; i < distinct; i++) {
+        inner[outer[c] + i] = static_cast<StorageIndex>(column[i].first);
+        values[outer[c] + i] = column[i].second;
       }
     }
   }

@@ -15,8 +15,8 @@ void assemblePolygonD0(const MeshView& m, Eigen::SparseMatrix<double>& d0) {
       m.nHalfedges, m.nVertices,
       [&](size_t v, auto emit) {
         for (uint32_t k = corners.vertexStart[v]; k < corners.vertexStart[v + 1]; k++) {
-          const uint32_t c = corners.vertexCorners[k], f = corners.cornerFace[c];
-          const uint32_t arriving = c == corners.faceStart[f] ? corners.faceStart[f + 1] - 1 : c - 1;
+          const size_t c = corners.vertexCorners[k], f = corners.face(c);
+          const size_t arriving = c == corners.first(f) ? c + corners.degree(f) - 1 : c - 1;
           emit(corners.cornerHalfedge[c], -1.);
           emit(corners.cornerHalfedge[arriving], 1.);
         }
@@ -33,18 +33,16 @@ void assemblePolygonD1(const MeshView& m, Eigen::SparseMatrix<double>& d1) {
       d1);
 }
 
-// Summed in face order at each vertex, so the result does not depend on the thread count.
+// A serial scatter in face order, like the triangle mesh's dual areas: one pass over memory.
 std::vector<double> polygonLumpedVertexAreas(const MeshView& m, const double* faceAreas) {
-  const PolygonCorners corners(m);
-  std::vector<double> areas(m.nVertices);
-  MESHQ_PARALLEL_FOR(m.nVertices)
-  for (size_t v = 0; v < m.nVertices; v++) {
-    double sum = 0.;
-    for (uint32_t k = corners.vertexStart[v]; k < corners.vertexStart[v + 1]; k++) {
-      const uint32_t f = corners.cornerFace[corners.vertexCorners[k]];
-      sum += faceAreas[f] / double(corners.degree(f));
-    }
-    areas[v] = sum;
+  std::vector<double> areas(m.nVertices, 0.);
+  for (size_t f = 0; f < m.nFaces; f++) {
+    const double share = faceAreas[f] / double(m.faceDegree(f));
+    size_t h = m.fHalfedge[f];
+    do {
+      areas[m.heVertex[h]] += share;
+      h = m.heNext[h];
+    } while (h != m.fHalfedge[f]);
   }
   return areas;
 }

@@ -52,7 +52,7 @@ SquareMatrix<D> localLaplacian(const SquareMatrix<D>& M) {
 // Column j of face f's G: (1/2A) n × (p_{j+1} − p_{j−1}).
 Vector3 gradientColumn(const PolygonCorners& corners, const Vector3* positions, const Vector3& normal, double area,
                        size_t f, size_t j) {
-  const uint32_t* vertex = corners.cornerVertex.data() + corners.faceStart[f];
+  const uint32_t* vertex = corners.vertices(f);
   const size_t d = corners.degree(f);
   const Vector3 across = positions[vertex[following(j, d)]] - positions[vertex[previous(j, d)]];
   return (0.5 / area) * cross(normal, across);
@@ -95,7 +95,8 @@ void assemblePolygonGradient(const MeshView& m, const Vector3* positions, const 
       3 * m.nFaces, m.nVertices,
       [&](size_t v, auto emit) {
         for (uint32_t k = corners.vertexStart[v]; k < corners.vertexStart[v + 1]; k++) {
-          const uint32_t c = corners.vertexCorners[k], f = corners.cornerFace[c];
+          const uint32_t c = corners.vertexCorners[k];
+          const size_t f = corners.face(c);
           const Vector3 g = gradientColumn(corners, positions, faceNormals[f], faceAreas[f], f, corners.slot(c));
           emit(3 * size_t(f), g.x);
           emit(3 * size_t(f) + 1, g.y);
@@ -112,7 +113,7 @@ void assemblePolygonDivergence(const MeshView& m, const Vector3* positions, cons
       m.nVertices, 3 * m.nFaces,
       [&](size_t column, auto emit) {
         const size_t f = column / 3, k = column % 3;
-        const uint32_t* vertex = corners.cornerVertex.data() + corners.faceStart[f];
+        const uint32_t* vertex = corners.vertices(f);
         for (size_t i = 0; i < corners.degree(f); i++) {
           const Vector3 g = gradientColumn(corners, positions, faceNormals[f], faceAreas[f], f, i);
           emit(vertex[i], faceAreas[f] * g[k]);
@@ -164,7 +165,7 @@ void assemblePolygonConnectionLaplacian(const MeshView& m, const Vector3* positi
         const Eigen::Index d = X.rows();
         const Eigen::Vector3d n = toEigen(faceNormals[f]);
         const SquareMatrix<D> Lf = localLaplacian(innerProduct(X, n, faceAreas[f], lambda));
-        const uint32_t* vertex = corners.cornerVertex.data() + corners.faceStart[f];
+        const uint32_t* vertex = corners.vertices(f);
         Eigen::Matrix<double, 3, twiceD> S(3, 2 * d); // columns 2i, 2i + 1: S_i
         for (Eigen::Index i = 0; i < d; i++) {
           S.template middleCols<2>(2 * i) =

@@ -14,6 +14,7 @@
 
 #include <Eigen/SparseCore>
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -24,9 +25,11 @@ namespace surface {
 // One dense block per face, column-major, one after another.
 template <typename T>
 struct FaceBlocks {
+  size_t uniformSize = 0;    // the size of every block on triangle meshes (then `start` stays empty)
   std::vector<size_t> start; // F + 1: face f's block is values[start[f] .. start[f + 1])
   FreshBuffer<T> values;
-  const T* block(size_t f) const { return values.get() + start[f]; }
+  size_t offset(size_t f) const { return uniformSize ? uniformSize * f : start[f]; }
+  const T* block(size_t f) const { return values.get() + offset(f); }
 };
 
 // blockSize(d): the entries of a degree-d face's block; kernel(f, X) returns it as an Eigen
@@ -35,13 +38,20 @@ template <typename T, typename SizeF, typename Kernel>
 FaceBlocks<T> computeFaceBlocks(const PolygonCorners& corners, const Vector3* positions, SizeF blockSize,
                                 Kernel kernel) {
   FaceBlocks<T> blocks;
-  blocks.start.resize(corners.nFaces + 1);
-  blocks.start[0] = 0;
-  for (size_t f = 0; f < corners.nFaces; f++) blocks.start[f + 1] = blocks.start[f] + blockSize(corners.degree(f));
-  blocks.values = allocateFresh<T>(blocks.start[corners.nFaces]);
+  size_t total = 0;
+  if (corners.allTriangles) {
+    blocks.uniformSize = blockSize(3);
+    total = blocks.uniformSize * corners.nFaces;
+  } else {
+    blocks.start.resize(corners.nFaces + 1);
+    blocks.start[0] = 0;
+    for (size_t f = 0; f < corners.nFaces; f++) blocks.start[f + 1] = blocks.start[f] + blockSize(corners.degree(f));
+    total = blocks.start[corners.nFaces];
+  }
+  blocks.values = allocateFresh<T>(total);
   forEachPolygonFace(corners, positions, [&](size_t f, const auto& X) {
     const auto block = kernel(f, X);
-    T* out = blocks.values.get() + blocks.start[f];
+    T* out = blocks.values.get() + blocks.offset(f);
     for (Eigen::Index k = 0; k < block.size(); k++) out[k] = block.data()[k];
   });
   return blocks;
@@ -57,9 +67,9 @@ void assembleOnFaceVertices(const PolygonCorners& corners, const FaceBlocks<T>& 
       corners.nVertices, corners.nVertices,
       [&](size_t v, auto emit) {
         for (uint32_t k = corners.vertexStart[v]; k < corners.vertexStart[v + 1]; k++) {
-          const uint32_t c = corners.vertexCorners[k], f = corners.cornerFace[c];
-          const size_t d = corners.degree(f), j = c - corners.faceStart[f];
-          const uint32_t* vertex = corners.cornerVertex.data() + corners.faceStart[f];
+          const uint32_t c = corners.vertexCorners[k];
+          const size_t f = corners.face(c), d = corners.degree(f), j = c - corners.first(f);
+          const uint32_t* vertex = corners.vertices(f);
           const T* column = blocks.block(f) + j * d;
           for (size_t i = 0; i < d; i++) emit(vertex[i], column[i]);
         }
@@ -71,16 +81,16 @@ void assembleOnFaceVertices(const PolygonCorners& corners, const FaceBlocks<T>& 
 template <typename T>
 void assembleOnFaceHalfedges(const PolygonCorners& corners, size_t nHalfedges, const FaceBlocks<T>& blocks,
                              Eigen::SparseMatrix<T>& matrix) {
-  std::vector<uint32_t> cornerOf(nHalfedges, UINT32_MAX);
-  for (size_t c = 0; c < corners.nCorners(); c++) cornerOf[corners.cornerHalfedge[c]] = static_cast<uint32_t>(c);
+  FreshBuffer<uint32_t> cornerOf = allocateFresh<uint32_t>(nHalfedges);
+  std::fill(cornerOf.get(), cornerOf.get() + nHalfedges, UINT32_MAX);
+  for (size_t c = 0; c < corners.nCorners; c++) cornerOf[corners.cornerHalfedge[c]] = static_cast<uint32_t>(c);
   assembleByColumns<T>(
       nHalfedges, nHalfedges,
       [&](size_t h, auto emit) {
         const uint32_t c = cornerOf[h];
         if (c == UINT32_MAX) return;
-        const uint32_t f = corners.cornerFace[c];
-        const size_t d = corners.degree(f), j = c - corners.faceStart[f];
-        const uint32_t* side = corners.cornerHalfedge.data() + corners.faceStart[f];
+        const size_t f = corners.face(c), d = corners.degree(f), j = c - corners.first(f);
+        const uint32_t* side = corners.halfedges(f);
         const T* column = blocks.block(f) + j * d;
         for (size_t i = 0; i < d; i++) emit(side[i], column[i]);
       },

@@ -69,7 +69,7 @@ constexpr int withVirtualVertex = D == Eigen::Dynamic ? Eigen::Dynamic : D + 1;
 template <int D>
 CornerVector<D> faceWeights(const PolygonCorners& corners, const double* weights, size_t f, Eigen::Index d) {
   CornerVector<D> w(d);
-  const uint32_t* side = corners.cornerHalfedge.data() + corners.faceStart[f];
+  const uint32_t* side = corners.halfedges(f);
   for (Eigen::Index i = 0; i < d; i++) w[i] = weights[side[i]];
   return w;
 }
@@ -137,7 +137,7 @@ SquareMatrix<D> fanMass(const CornerMatrix<D>& X, const CornerVector<D>& w) {
 void computeVirtualVertexWeights(const MeshView& m, const Vector3* positions, double* weights) {
   const PolygonCorners corners(m);
   forEachPolygonFace(corners, positions, [&](size_t f, const auto& X) {
-    const uint32_t* side = corners.cornerHalfedge.data() + corners.faceStart[f];
+    const uint32_t* side = corners.halfedges(f);
     if (X.rows() == 3) {
       for (int i = 0; i < 3; i++) weights[side[i]] = 1. / 3.;
       return;
