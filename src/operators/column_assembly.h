@@ -25,14 +25,32 @@ namespace surface {
 
 namespace detail {
 
+// A per-thread column buffer, reused from column to column; appending is one compare and one store.
+template <typename Item>
+class ColumnBuffer {
+public:
+  void clear() { size_ = 0; }
+  void push(const Item& item) {
+    if (size_ == items_.size()) items_.resize(2 * items_.size() + 32);
+    items_[size_++] = item;
+  }
+  Item* data() { return items_.data(); }
+  size_t size() const { return size_; }
+
+private:
+  std::vector<Item> items_;
+  size_t size_ = 0;
+};
+
 // Reduces one column's contributions (emission order) to its distinct rows, each with the sum of
 // its contributions in emission order, sorted by row; returns the number of distinct rows, which
 // are left at the front. rowOf(item) is the row; add(into, item) sums. Columns are usually a few
 // dozen contributions to a handful of rows, so each one is matched by a linear search of the rows
 // found so far; long columns (high-valence vertices) use a stable sort instead.
 template <typename Item, typename RowF, typename AddF>
-size_t reduceColumn(std::vector<Item>& items, RowF rowOf, AddF add) {
-  const size_t n = items.size();
+size_t reduceColumn(ColumnBuffer<Item>& column, RowF rowOf, AddF add) {
+  Item* items = column.data();
+  const size_t n = column.size();
   size_t distinct = 0;
   if (n <= 64) {
     for (size_t i = 0; i < n; i++) {
@@ -52,7 +70,7 @@ size_t reduceColumn(std::vector<Item>& items, RowF rowOf, AddF add) {
     }
     return distinct;
   }
-  std::stable_sort(items.begin(), items.end(), [&](const Item& a, const Item& b) { return rowOf(a) < rowOf(b); });
+  std::stable_sort(items, items + n, [&](const Item& a, const Item& b) { return rowOf(a) < rowOf(b); });
   for (size_t i = 0; i < n; i++) {
     if (distinct > 0 && rowOf(items[distinct - 1]) == rowOf(items[i])) {
       add(items[distinct - 1], items[i]);
@@ -78,11 +96,11 @@ void assembleByColumns(size_t nRows, size_t nCols, EntriesF entries, Eigen::Spar
   // Sizes: the distinct rows of each column, stored in outer[c + 1] for now.
 #pragma omp parallel if (nCols >= kMinParallelIterations)
   {
-    std::vector<size_t> rows;
+    detail::ColumnBuffer<size_t> rows;
 #pragma omp for schedule(static)
     for (long long c = 0; c < static_cast<long long>(nCols); c++) {
       rows.clear();
-      entries(static_cast<size_t>(c), [&](size_t row, const T&) { rows.push_back(row); });
+      entries(static_cast<size_t>(c), [&](size_t row, const T&) { rows.push(row); });
       outer[c + 1] = static_cast<StorageIndex>(
           detail::reduceColumn(rows, [](size_t row) { return row; }, [](size_t&, size_t) {}));
     }
@@ -102,18 +120,18 @@ void assembleByColumns(size_t nRows, size_t nCols, EntriesF entries, Eigen::Spar
   T* values = matrix.valuePtr();
 #pragma omp parallel if (nCols >= kMinParallelIterations)
   {
-    std::vector<std::pair<size_t, T>> column;
+    detail::ColumnBuffer<std::pair<size_t, T>> column;
 #pragma omp for schedule(static)
     for (long long c = 0; c < static_cast<long long>(nCols); c++) {
       column.clear();
-      entries(static_cast<size_t>(c), [&](size_t row, const T& value) { column.emplace_back(row, value); });
+      entries(static_cast<size_t>(c), [&](size_t row, const T& value) { column.push({row, value}); });
       using Entry = std::pair<size_t, T>;
       const size_t distinct = detail::reduceColumn(
           column, [](const Entry& entry) { return entry.first; },
           [](Entry& into, const Entry& entry) { into.second += entry.second; });
       for (size_t i = 0; i < distinct; i++) {
-        inner[outer[c] + i] = static_cast<StorageIndex>(column[i].first);
-        values[outer[c] + i] = column[i].second;
+        inner[outer[c] + i] = static_cast<StorageIndex>(column.data()[i].first);
+        values[outer[c] + i] = column.data()[i].second;
       }
     }
   }

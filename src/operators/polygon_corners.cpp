@@ -11,7 +11,8 @@ namespace geometrycentral {
 namespace surface {
 
 
-PolygonCorners::PolygonCorners(const MeshView& m) : nVertices(m.nVertices), nFaces(m.nFaces) {
+PolygonCorners::PolygonCorners(const MeshView& m)
+    : nVertices(m.nVertices), nHalfedges(m.nHalfedges), nFaces(m.nFaces) {
   if (m.nHalfedges >= (uint64_t(1) << 32)) {
     throw std::runtime_error("polygon operators: the mesh is too large for Eigen's 32-bit indices");
   }

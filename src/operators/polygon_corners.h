@@ -22,7 +22,7 @@ namespace geometrycentral {
 namespace surface {
 
 struct PolygonCorners {
-  size_t nVertices = 0, nFaces = 0, nCorners = 0;
+  size_t nVertices = 0, nHalfedges = 0, nFaces = 0, nCorners = 0;
   // On triangle meshes face f owns corners 3f, 3f + 1, 3f + 2, and the two face arrays stay empty.
   bool allTriangles = false;
   FreshBuffer<uint32_t> faceStart;      // F + 1: face f owns corners faceStart[f] .. faceStart[f + 1]

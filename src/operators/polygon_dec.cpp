@@ -9,10 +9,9 @@ namespace geometrycentral {
 namespace surface {
 
 // Column v: −1 at the side leaving each corner at v, +1 at the side arriving there.
-void assemblePolygonD0(const MeshView& m, Eigen::SparseMatrix<double>& d0) {
-  const PolygonCorners corners(m);
+void assemblePolygonD0(const PolygonCorners& corners, Eigen::SparseMatrix<double>& d0) {
   assembleByColumns<double>(
-      m.nHalfedges, m.nVertices,
+      corners.nHalfedges, corners.nVertices,
       [&](size_t v, auto emit) {
         for (uint32_t k = corners.vertexStart[v]; k < corners.vertexStart[v + 1]; k++) {
           const size_t c = corners.vertexCorners[k], f = corners.face(c);

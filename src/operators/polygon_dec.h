@@ -3,6 +3,7 @@
 // halfedges (each face owns its sides), so H = nHalfedges rows, exterior halfedges left empty.
 
 #include "geometry/mesh_view.h"
+#include "operators/polygon_corners.h"
 
 #include <Eigen/SparseCore>
 
@@ -12,7 +13,7 @@ namespace geometrycentral {
 namespace surface {
 
 // H×V: for each interior halfedge h, −1 at its tail and +1 at its tip.
-void assemblePolygonD0(const MeshView& m, Eigen::SparseMatrix<double>& d0);
+void assemblePolygonD0(const PolygonCorners& corners, Eigen::SparseMatrix<double>& d0);
 // F×H: +1 for every side of every face (no orientation signs: each side belongs to one face).
 void assemblePolygonD1(const MeshView& m, Eigen::SparseMatrix<double>& d1);
 // Σ_{f ∋ v} A_f / deg(f) for each vertex: the lumped polygon mass.

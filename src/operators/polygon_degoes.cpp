@@ -78,9 +78,8 @@ Eigen::Matrix<double, 3, 2> vertexBasisInFacePlane(const Eigen::Vector3d& faceNo
 
 } // namespace
 
-void assemblePolygonLaplacian(const MeshView& m, const Vector3* positions, const Vector3* faceNormals,
+void assemblePolygonLaplacian(const PolygonCorners& corners, const Vector3* positions, const Vector3* faceNormals,
                               const double* faceAreas, double lambda, Eigen::SparseMatrix<double>& L) {
-  const PolygonCorners corners(m);
   const FaceBlocks<double> blocks =
       computeFaceBlocks<double>(corners, positions, squareOfDegree, [&](size_t f, const auto& X) {
         return localLaplacian(innerProduct(X, toEigen(faceNormals[f]), faceAreas[f], lambda));
@@ -88,11 +87,10 @@ void assemblePolygonLaplacian(const MeshView& m, const Vector3* positions, const
   assembleOnFaceVertices(corners, blocks, L);
 }
 
-void assemblePolygonGradient(const MeshView& m, const Vector3* positions, const Vector3* faceNormals,
+void assemblePolygonGradient(const PolygonCorners& corners, const Vector3* positions, const Vector3* faceNormals,
                              const double* faceAreas, Eigen::SparseMatrix<double>& G) {
-  const PolygonCorners corners(m);
   assembleByColumns<double>(
-      3 * m.nFaces, m.nVertices,
+      3 * corners.nFaces, corners.nVertices,
       [&](size_t v, auto emit) {
         for (uint32_t k = corners.vertexStart[v]; k < corners.vertexStart[v + 1]; k++) {
           const uint32_t c = corners.vertexCorners[k];
@@ -106,11 +104,10 @@ void assemblePolygonGradient(const MeshView& m, const Vector3* positions, const 
       G);
 }
 
-void assemblePolygonDivergence(const MeshView& m, const Vector3* positions, const Vector3* faceNormals,
+void assemblePolygonDivergence(const PolygonCorners& corners, const Vector3* positions, const Vector3* faceNormals,
                                const double* faceAreas, Eigen::SparseMatrix<double>& divergence) {
-  const PolygonCorners corners(m);
   assembleByColumns<double>(
-      m.nVertices, 3 * m.nFaces,
+      corners.nVertices, 3 * corners.nFaces,
       [&](size_t column, auto emit) {
         const size_t f = column / 3, k = column % 3;
         const uint32_t* vertex = corners.vertices(f);
@@ -122,14 +119,13 @@ void assemblePolygonDivergence(const MeshView& m, const Vector3* positions, cons
       divergence);
 }
 
-void assemblePolygonInnerProduct(const MeshView& m, const Vector3* positions, const Vector3* faceNormals,
+void assemblePolygonInnerProduct(const PolygonCorners& corners, const Vector3* positions, const Vector3* faceNormals,
                                  const double* faceAreas, double lambda, Eigen::SparseMatrix<double>& M) {
-  const PolygonCorners corners(m);
   const FaceBlocks<double> blocks =
       computeFaceBlocks<double>(corners, positions, squareOfDegree, [&](size_t f, const auto& X) {
         return innerProduct(X, toEigen(faceNormals[f]), faceAreas[f], lambda);
       });
-  assembleOnFaceHalfedges(corners, m.nHalfedges, blocks, M);
+  assembleOnFaceHalfedges(corners, blocks, M);
 }
 
 void computeAreaWeightedVertexNormals(const MeshView& m, const Vector3* faceNormals, const double* faceAreas,
@@ -152,12 +148,11 @@ void computeAreaWeightedVertexNormals(const MeshView& m, const Vector3* faceNorm
 // L̃ = R_fᵀ ((D_fᵀ M_f D_f) ⊗ I₂) R_f, whose block (i, j) is L_f(i, j) · S_iᵀ T_f T_fᵀ S_j
 // = L_f(i, j) · S_iᵀ S_j: the face frame drops out, so polygons need no face tangent basis.
 // Face f's complex block C(i, j) = ½z_ij + ½conj(z_ji) collects both of its entries at (v_i, v_j).
-void assemblePolygonConnectionLaplacian(const MeshView& m, const Vector3* positions, const Vector3* faceNormals,
+void assemblePolygonConnectionLaplacian(const PolygonCorners& corners, const Vector3* positions, const Vector3* faceNormals,
                                         const double* faceAreas, double lambda, const Vector3* vertexNormals,
                                         const std::array<Vector3, 2>* vertexBases,
                                         Eigen::SparseMatrix<std::complex<double>>& L) {
   using Complex = std::complex<double>;
-  const PolygonCorners corners(m);
   const FaceBlocks<Complex> blocks =
       computeFaceBlocks<Complex>(corners, positions, squareOfDegree, [&](size_t f, const auto& X) {
         constexpr int D = rowsOf<decltype(X)>;

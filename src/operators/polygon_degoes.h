@@ -13,6 +13,7 @@
 // with corner values u (U D = −G), and the divergence Gᵀ diag(A) makes (Gᵀ A) G positive semidefinite.
 
 #include "geometry/mesh_view.h"
+#include "operators/polygon_corners.h"
 #include "geometrycentral/utilities/vector3.h"
 
 #include <Eigen/SparseCore>
@@ -25,16 +26,16 @@ namespace surface {
 
 // faceNormals, faceAreas per face; rows and columns are raw (= dense) indices.
 // V×V Σ_f L_f.
-void assemblePolygonLaplacian(const MeshView& m, const Vector3* positions, const Vector3* faceNormals,
+void assemblePolygonLaplacian(const PolygonCorners& corners, const Vector3* positions, const Vector3* faceNormals,
                               const double* faceAreas, double lambda, Eigen::SparseMatrix<double>& L);
 // 3F×V: rows 3f..3f+2 hold G_f.
-void assemblePolygonGradient(const MeshView& m, const Vector3* positions, const Vector3* faceNormals,
+void assemblePolygonGradient(const PolygonCorners& corners, const Vector3* positions, const Vector3* faceNormals,
                              const double* faceAreas, Eigen::SparseMatrix<double>& G);
 // V×3F: A_f G_fᵀ per face.
-void assemblePolygonDivergence(const MeshView& m, const Vector3* positions, const Vector3* faceNormals,
+void assemblePolygonDivergence(const PolygonCorners& corners, const Vector3* positions, const Vector3* faceNormals,
                                const double* faceAreas, Eigen::SparseMatrix<double>& divergence);
 // H×H Σ_f M_f at the faces' halfedges (exterior halfedges get nothing).
-void assemblePolygonInnerProduct(const MeshView& m, const Vector3* positions, const Vector3* faceNormals,
+void assemblePolygonInnerProduct(const PolygonCorners& corners, const Vector3* positions, const Vector3* faceNormals,
                                  const double* faceAreas, double lambda, Eigen::SparseMatrix<double>& M);
 // unit(Σ_{f ∋ v} A_f n_f), the vertex normals the connection aligns with each face.
 void computeAreaWeightedVertexNormals(const MeshView& m, const Vector3* faceNormals, const double* faceAreas,
@@ -45,7 +46,7 @@ void computeAreaWeightedVertexNormals(const MeshView& m, const Vector3* faceNorm
 // The real 2d×2d face matrix is R_fᵀ (L_f ⊗ I₂) R_f, with block (i, j) = L_f(i, j) S_iᵀ S_j (the
 // face frame cancels: only the projection onto the face plane remains). Its block (i, j) enters as
 // z_ij = B(0,0) + i·B(1,0): ½z_ij at (v_i, v_j) and ½conj(z_ij) at (v_j, v_i), so the result is Hermitian.
-void assemblePolygonConnectionLaplacian(const MeshView& m, const Vector3* positions, const Vector3* faceNormals,
+void assemblePolygonConnectionLaplacian(const PolygonCorners& corners, const Vector3* positions, const Vector3* faceNormals,
                                         const double* faceAreas, double lambda, const Vector3* vertexNormals,
                                         const std::array<Vector3, 2>* vertexBases,
                                         Eigen::SparseMatrix<std::complex<double>>& L);

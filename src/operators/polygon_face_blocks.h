@@ -79,8 +79,8 @@ void assembleOnFaceVertices(const PolygonCorners& corners, const FaceBlocks<T>& 
 
 // H×H Σ_f B_f, B_f d×d on the face's sides (halfedges); exterior halfedges get nothing.
 template <typename T>
-void assembleOnFaceHalfedges(const PolygonCorners& corners, size_t nHalfedges, const FaceBlocks<T>& blocks,
-                             Eigen::SparseMatrix<T>& matrix) {
+void assembleOnFaceHalfedges(const PolygonCorners& corners, const FaceBlocks<T>& blocks, Eigen::SparseMatrix<T>& matrix) {
+  const size_t nHalfedges = corners.nHalfedges;
   FreshBuffer<uint32_t> cornerOf = allocateFresh<uint32_t>(nHalfedges);
   std::fill(cornerOf.get(), cornerOf.get() + nHalfedges, UINT32_MAX);
   for (size_t c = 0; c < corners.nCorners; c++) cornerOf[corners.cornerHalfedge[c]] = static_cast<uint32_t>(c);

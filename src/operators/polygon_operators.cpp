@@ -24,19 +24,19 @@ void EmbeddedGeometryInterface::computeVirtualRefinementAreaWeights() {
 
 void EmbeddedGeometryInterface::computeSimplePolygonLaplacian() {
   virtualRefinementAreaWeightsQ.ensureHave();
-  assembleVirtualRefinementLaplacian(MeshView(mesh), vertexPositions.raw().data(),
+  assembleVirtualRefinementLaplacian(PolygonCorners(MeshView(mesh)), vertexPositions.raw().data(),
                                      virtualRefinementAreaWeights.raw().data(), simplePolygonLaplacian);
 }
 
 void EmbeddedGeometryInterface::computeSimplePolygonVertexGalerkinMassMatrix() {
   virtualRefinementAreaWeightsQ.ensureHave();
-  assembleVirtualRefinementGalerkinMass(MeshView(mesh), vertexPositions.raw().data(),
+  assembleVirtualRefinementGalerkinMass(PolygonCorners(MeshView(mesh)), vertexPositions.raw().data(),
                                         virtualRefinementAreaWeights.raw().data(), simplePolygonVertexGalerkinMassMatrix);
 }
 
 void EmbeddedGeometryInterface::computeSimplePolygonVertexLumpedMassMatrix() {
   virtualRefinementAreaWeightsQ.ensureHave();
-  assembleVirtualRefinementLumpedMass(MeshView(mesh), vertexPositions.raw().data(),
+  assembleVirtualRefinementLumpedMass(PolygonCorners(MeshView(mesh)), vertexPositions.raw().data(),
                                       virtualRefinementAreaWeights.raw().data(), simplePolygonVertexLumpedMassMatrix);
 }
 
@@ -46,7 +46,7 @@ void EmbeddedGeometryInterface::computePolygonLaplacian() {
   vertexPositionsQ.ensureHave();
   faceNormalsQ.ensureHave();
   faceAreasQ.ensureHave();
-  assemblePolygonLaplacian(MeshView(mesh), vertexPositions.raw().data(), faceNormals.raw().data(),
+  assemblePolygonLaplacian(PolygonCorners(MeshView(mesh)), vertexPositions.raw().data(), faceNormals.raw().data(),
                            faceAreas.raw().data(), polygonLambda, polygonLaplacian);
 }
 
@@ -54,7 +54,7 @@ void EmbeddedGeometryInterface::computePolygonGradientMatrix() {
   vertexPositionsQ.ensureHave();
   faceNormalsQ.ensureHave();
   faceAreasQ.ensureHave();
-  assemblePolygonGradient(MeshView(mesh), vertexPositions.raw().data(), faceNormals.raw().data(),
+  assemblePolygonGradient(PolygonCorners(MeshView(mesh)), vertexPositions.raw().data(), faceNormals.raw().data(),
                           faceAreas.raw().data(), polygonGradientMatrix);
 }
 
@@ -62,7 +62,7 @@ void EmbeddedGeometryInterface::computePolygonDivergenceMatrix() {
   vertexPositionsQ.ensureHave();
   faceNormalsQ.ensureHave();
   faceAreasQ.ensureHave();
-  assemblePolygonDivergence(MeshView(mesh), vertexPositions.raw().data(), faceNormals.raw().data(),
+  assemblePolygonDivergence(PolygonCorners(MeshView(mesh)), vertexPositions.raw().data(), faceNormals.raw().data(),
                             faceAreas.raw().data(), polygonDivergenceMatrix);
 }
 
@@ -88,7 +88,7 @@ void EmbeddedGeometryInterface::computePolygonVertexConnectionLaplacian() {
   faceAreasQ.ensureHave();
   polygonVertexNormalsQ.ensureHave();
   vertexTangentBasisQ.ensureHave();
-  assemblePolygonConnectionLaplacian(MeshView(mesh), vertexPositions.raw().data(), faceNormals.raw().data(),
+  assemblePolygonConnectionLaplacian(PolygonCorners(MeshView(mesh)), vertexPositions.raw().data(), faceNormals.raw().data(),
                                      faceAreas.raw().data(), polygonLambda, polygonVertexNormals.raw().data(),
                                      vertexTangentBasis.raw().data(), polygonVertexConnectionLaplacian);
 }
@@ -98,15 +98,16 @@ void EmbeddedGeometryInterface::computePolygonDECOperators() {
   faceNormalsQ.ensureHave();
   faceAreasQ.ensureHave();
   const MeshView m(mesh);
+  const PolygonCorners corners(m);
 
-  assemblePolygonD0(m, polygonD0);
+  assemblePolygonD0(corners, polygonD0);
   assemblePolygonD1(m, polygonD1);
 
   const std::vector<double> vertexAreas = polygonLumpedVertexAreas(m, faceAreas.raw().data());
   diagonalMatrix(vertexAreas.data(), m.nVertices, polygonHodge0);
   reciprocalDiagonalMatrix(vertexAreas.data(), m.nVertices, polygonHodge0Inverse);
 
-  assemblePolygonInnerProduct(m, vertexPositions.raw().data(), faceNormals.raw().data(), faceAreas.raw().data(),
+  assemblePolygonInnerProduct(corners, vertexPositions.raw().data(), faceNormals.raw().data(), faceAreas.raw().data(),
                               polygonLambda, polygonHodge1);
 
   reciprocalDiagonalMatrix(faceAreas.raw().data(), m.nFaces, polygonHodge2);

@@ -134,22 +134,36 @@ SquareMatrix<D> fanMass(const CornerMatrix<D>& X, const CornerVector<D>& w) {
 
 } // namespace
 
+// Triangles get 1/3 without looking at their positions.
 void computeVirtualVertexWeights(const MeshView& m, const Vector3* positions, double* weights) {
-  const PolygonCorners corners(m);
-  forEachPolygonFace(corners, positions, [&](size_t f, const auto& X) {
-    const uint32_t* side = corners.halfedges(f);
-    if (X.rows() == 3) {
-      for (int i = 0; i < 3; i++) weights[side[i]] = 1. / 3.;
-      return;
+#pragma omp parallel if (m.nFaces >= kMinParallelIterations)
+  {
+    std::vector<size_t> sides;
+#pragma omp for schedule(static)
+    for (long long f = 0; f < static_cast<long long>(m.nFaces); f++) {
+      sides.clear();
+      size_t h = m.fHalfedge[f];
+      do {
+        sides.push_back(h);
+        h = m.heNext[h];
+      } while (h != m.fHalfedge[f]);
+      if (sides.size() == 3) {
+        for (size_t side : sides) weights[side] = 1. / 3.;
+        continue;
+      }
+      Eigen::MatrixXd poly(sides.size(), 3);
+      for (size_t i = 0; i < sides.size(); i++) {
+        const Vector3 p = positions[m.heVertex[sides[i]]];
+        poly.row(i) << p.x, p.y, p.z;
+      }
+      const Eigen::VectorXd w = simplePolygonVirtualVertex(poly);
+      for (size_t i = 0; i < sides.size(); i++) weights[sides[i]] = w[i];
     }
-    const Eigen::VectorXd w = simplePolygonVirtualVertex(Eigen::MatrixXd(X));
-    for (Eigen::Index i = 0; i < X.rows(); i++) weights[side[i]] = w[i];
-  });
+  }
 }
 
-void assembleVirtualRefinementLaplacian(const MeshView& m, const Vector3* positions, const double* weights,
+void assembleVirtualRefinementLaplacian(const PolygonCorners& corners, const Vector3* positions, const double* weights,
                                         Eigen::SparseMatrix<double>& L) {
-  const PolygonCorners corners(m);
   const FaceBlocks<double> blocks =
       computeFaceBlocks<double>(corners, positions, squareOfDegree, [&](size_t f, const auto& X) {
         constexpr int D = rowsOf<decltype(X)>;
@@ -158,9 +172,8 @@ void assembleVirtualRefinementLaplacian(const MeshView& m, const Vector3* positi
   assembleOnFaceVertices(corners, blocks, L);
 }
 
-void assembleVirtualRefinementGalerkinMass(const MeshView& m, const Vector3* positions, const double* weights,
+void assembleVirtualRefinementGalerkinMass(const PolygonCorners& corners, const Vector3* positions, const double* weights,
                                            Eigen::SparseMatrix<double>& M) {
-  const PolygonCorners corners(m);
   const FaceBlocks<double> blocks =
       computeFaceBlocks<double>(corners, positions, squareOfDegree, [&](size_t f, const auto& X) {
         constexpr int D = rowsOf<decltype(X)>;
@@ -169,9 +182,8 @@ void assembleVirtualRefinementGalerkinMass(const MeshView& m, const Vector3* pos
   assembleOnFaceVertices(corners, blocks, M);
 }
 
-void assembleVirtualRefinementLumpedMass(const MeshView& m, const Vector3* positions, const double* weights,
+void assembleVirtualRefinementLumpedMass(const PolygonCorners& corners, const Vector3* positions, const double* weights,
                                          Eigen::SparseMatrix<double>& M) {
-  const PolygonCorners corners(m);
   // One row sum per corner, so face f's block starts at its first corner.
   const FaceBlocks<double> rowSums =
       computeFaceBlocks<double>(corners, positions, [](size_t degree) { return degree; }, [&](size_t f, const auto& X) {

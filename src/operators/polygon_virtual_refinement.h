@@ -11,6 +11,7 @@
 //   mass:      A/6 on the diagonal and A/12 off it, per fan triangle of area A.
 
 #include "geometry/mesh_view.h"
+#include "operators/polygon_corners.h"
 #include "geometrycentral/utilities/vector3.h"
 
 #include <Eigen/SparseCore>
@@ -21,11 +22,11 @@ namespace surface {
 // weights[h] is the weight of corner h.vertex() in face h.face() (interior h).
 void computeVirtualVertexWeights(const MeshView& m, const Vector3* positions, double* weights);
 // V×V: Σ_f S_f, Σ_f M_f, and diag of the row sums of each M_f.
-void assembleVirtualRefinementLaplacian(const MeshView& m, const Vector3* positions, const double* weights,
+void assembleVirtualRefinementLaplacian(const PolygonCorners& corners, const Vector3* positions, const double* weights,
                                         Eigen::SparseMatrix<double>& L);
-void assembleVirtualRefinementGalerkinMass(const MeshView& m, const Vector3* positions, const double* weights,
+void assembleVirtualRefinementGalerkinMass(const PolygonCorners& corners, const Vector3* positions, const double* weights,
                                            Eigen::SparseMatrix<double>& M);
-void assembleVirtualRefinementLumpedMass(const MeshView& m, const Vector3* positions, const double* weights,
+void assembleVirtualRefinementLumpedMass(const PolygonCorners& corners, const Vector3* positions, const double* weights,
                                          Eigen::SparseMatrix<double>& M);
 
 } // namespace surface
