@@ -97,7 +97,7 @@ void assembleByColumns(size_t nRows, size_t nCols, EntriesF entries, Eigen::Spar
 #pragma omp parallel if (nCols >= kMinParallelIterations)
   {
     detail::ColumnBuffer<size_t> rows;
-#pragma omp for schedule(static)
+MESHQ_OMP_FOR_CHUNKS
     for (long long c = 0; c < static_cast<long long>(nCols); c++) {
       rows.clear();
       entries(static_cast<size_t>(c), [&](size_t row, const T&) { rows.push(row); });
@@ -121,7 +121,7 @@ void assembleByColumns(size_t nRows, size_t nCols, EntriesF entries, Eigen::Spar
 #pragma omp parallel if (nCols >= kMinParallelIterations)
   {
     detail::ColumnBuffer<std::pair<size_t, T>> column;
-#pragma omp for schedule(static)
+MESHQ_OMP_FOR_CHUNKS
     for (long long c = 0; c < static_cast<long long>(nCols); c++) {
       column.clear();
       entries(static_cast<size_t>(c), [&](size_t row, const T& value) { column.push({row, value}); });

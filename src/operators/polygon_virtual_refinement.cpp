@@ -139,7 +139,7 @@ void computeVirtualVertexWeights(const MeshView& m, const Vector3* positions, do
 #pragma omp parallel if (m.nFaces >= kMinParallelIterations)
   {
     std::vector<size_t> sides;
-#pragma omp for schedule(static)
+MESHQ_OMP_FOR_CHUNKS
     for (long long f = 0; f < static_cast<long long>(m.nFaces); f++) {
       sides.clear();
       size_t h = m.fHalfedge[f];
