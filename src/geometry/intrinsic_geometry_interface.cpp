@@ -7,8 +7,8 @@
 #include "geometry/kernels/angle_defect_curvatures.h"
 #include "geometry/kernels/intrinsic_lengths_areas_angles.h"
 #include "geometry/kernels/vertex_angle_area_sums.h"
-#include "geometry/kernels/vertex_boundary_flags.h"
-#include "geometry/mesh_view.h"
+#include "mesh/vertex_boundary_flags.h"
+#include "mesh/mesh_view.h"
 #include "geometry/quantity_checks.h"
 
 #include <cmath>

@@ -5,7 +5,7 @@
 
 #include "geometry/kernels/face_tangent_spaces.h"
 #include "geometry/kernels/vertex_tangent_spaces.h"
-#include "geometry/mesh_view.h"
+#include "mesh/mesh_view.h"
 #include "geometry/quantity_checks.h"
 
 namespace geometrycentral {

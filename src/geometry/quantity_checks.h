@@ -1,7 +1,7 @@
 #pragma once
 // Preconditions shared by the quantity kernels, with messages that name the quantity and element.
 
-#include "geometry/mesh_view.h"
+#include "mesh/mesh_view.h"
 
 #include <stdexcept>
 #include <string>

@@ -3,7 +3,7 @@
 #include "geometrycentral/surface/manifold_surface_mesh.h"
 #include "geometrycentral/surface/surface_mesh.h"
 
-#include "geometry/kernels/vertex_boundary_flags.h"
+#include "mesh/vertex_boundary_flags.h"
 #include "mesh/fresh_arrays.h"
 #include "mesh/index_grouping.h"
 

@@ -5,7 +5,7 @@
 // Stein, Wardetzky, Jacobson, Grinspun, "A Simple Discretization of the Vector Dirichlet
 // Energy", 2020.) Each kernel writes its output argument.
 
-#include "geometry/mesh_view.h"
+#include "mesh/mesh_view.h"
 
 #include <Eigen/SparseCore>
 

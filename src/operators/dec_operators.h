@@ -4,7 +4,7 @@
 // e.halfedge(), faces 2-forms oriented by their halfedge cycle. The Hodge stars are diagonal
 // (diagonal_matrices.h): ⋆0 = diag(A*_v), ⋆1 = diag(w_e), ⋆2 = diag(1/A_f).
 
-#include "geometry/mesh_view.h"
+#include "mesh/mesh_view.h"
 
 #include <Eigen/SparseCore>
 

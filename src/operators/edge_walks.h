@@ -1,7 +1,7 @@
 #pragma once
 // Walks around an edge shared by the operator kernels, on both mesh kinds (see mesh_view.h).
 
-#include "geometry/mesh_view.h"
+#include "mesh/mesh_view.h"
 
 #include <cstddef>
 #include <vector>

@@ -1,7 +1,7 @@
 #pragma once
 // F×F operators on the face–edge pattern (faces sharing an edge).
 
-#include "geometry/mesh_view.h"
+#include "mesh/mesh_view.h"
 #include "geometrycentral/utilities/vector2.h"
 
 #include <Eigen/SparseCore>

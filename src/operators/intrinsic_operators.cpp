@@ -6,7 +6,7 @@
 
 #include "geometrycentral/surface/intrinsic_geometry_interface.h"
 
-#include "geometry/mesh_view.h"
+#include "mesh/mesh_view.h"
 #include "geometry/quantity_checks.h"
 #include "operators/crouzeix_raviart_operators.h"
 #include "operators/dec_operators.h"

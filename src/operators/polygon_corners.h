@@ -7,7 +7,7 @@
 // at each vertex in increasing order, hence in face order: a column gathered from it sums its
 // contributions in the same order as a triplet list written face by face.
 
-#include "geometry/mesh_view.h"
+#include "mesh/mesh_view.h"
 #include "geometrycentral/utilities/vector3.h"
 #include "utilities/fresh_buffer.h"
 #include "utilities/parallel_for.h"

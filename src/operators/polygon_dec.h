@@ -2,7 +2,7 @@
 // The combinatorial and diagonal parts of the polygon DEC (de Goes et al. 2020): 1-forms live on
 // halfedges (each face owns its sides), so H = nHalfedges rows, exterior halfedges left empty.
 
-#include "geometry/mesh_view.h"
+#include "mesh/mesh_view.h"
 #include "operators/polygon_corners.h"
 
 #include <Eigen/SparseCore>

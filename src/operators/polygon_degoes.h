@@ -12,7 +12,7 @@
 // Sign convention (the reference's): n × e_i points into the face, so G = −∇ of the linear function
 // with corner values u (U D = −G), and the divergence Gᵀ diag(A) makes (Gᵀ A) G positive semidefinite.
 
-#include "geometry/mesh_view.h"
+#include "mesh/mesh_view.h"
 #include "operators/polygon_corners.h"
 #include "geometrycentral/utilities/vector3.h"
 

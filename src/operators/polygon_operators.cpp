@@ -5,7 +5,7 @@
 
 #include "geometrycentral/surface/embedded_geometry_interface.h"
 
-#include "geometry/mesh_view.h"
+#include "mesh/mesh_view.h"
 #include "operators/diagonal_matrices.h"
 #include "operators/polygon_dec.h"
 #include "operators/polygon_degoes.h"

@@ -10,7 +10,7 @@
 //              (an absolute threshold, kept from the reference);
 //   mass:      A/6 on the diagonal and A/12 off it, per fan triangle of area A.
 
-#include "geometry/mesh_view.h"
+#include "mesh/mesh_view.h"
 #include "operators/polygon_corners.h"
 #include "geometrycentral/utilities/vector3.h"
 

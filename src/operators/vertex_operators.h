@@ -3,7 +3,7 @@
 // without multi-edges): cotan Laplacian, P1 Galerkin mass matrix, vertex connection Laplacian.
 // Triangle meshes; rows and columns are raw (= dense) vertex indices. Each writes its output argument.
 
-#include "geometry/mesh_view.h"
+#include "mesh/mesh_view.h"
 #include "geometrycentral/utilities/vector2.h"
 
 #include <Eigen/SparseCore>

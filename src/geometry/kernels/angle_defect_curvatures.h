@@ -1,7 +1,7 @@
 #pragma once
 // Integrated Gaussian curvature as angle defect, at vertices and in faces.
 
-#include "geometry/mesh_view.h"
+#include "mesh/mesh_view.h"
 
 namespace geometrycentral {
 namespace surface {

@@ -1,7 +1,7 @@
 #pragma once
 // Edge dihedral angles from face normals and positions (any polygon).
 
-#include "geometry/mesh_view.h"
+#include "mesh/mesh_view.h"
 #include "geometrycentral/utilities/vector3.h"
 
 #include <cmath>

@@ -2,7 +2,7 @@
 // Cotan weights from vertex positions (triangles only; callers check with requireTriangular).
 // Shared with VertexPositionGeometry's immediate methods.
 
-#include "geometry/mesh_view.h"
+#include "mesh/mesh_view.h"
 #include "geometrycentral/utilities/vector3.h"
 
 namespace geometrycentral {

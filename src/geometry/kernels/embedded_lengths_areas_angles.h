@@ -3,7 +3,7 @@
 // overrides of the intrinsic quantities; unlike those, areas and angles accept any polygon).
 // The single-element formulas are shared with VertexPositionGeometry's immediate methods.
 
-#include "geometry/mesh_view.h"
+#include "mesh/mesh_view.h"
 #include "geometrycentral/utilities/vector3.h"
 
 #include <cmath>

@@ -3,7 +3,7 @@
 // along the x-axis, and the rotations that carry vectors across edges between those frames.
 // Vector2 values are read as complex numbers.
 
-#include "geometry/mesh_view.h"
+#include "mesh/mesh_view.h"
 #include "geometrycentral/utilities/vector2.h"
 
 namespace geometrycentral {

@@ -4,7 +4,7 @@
 // indexed by raw element index; corners share the halfedge numbering. Callers check that faces
 // are triangles.
 
-#include "geometry/mesh_view.h"
+#include "mesh/mesh_view.h"
 
 namespace geometrycentral {
 namespace surface {

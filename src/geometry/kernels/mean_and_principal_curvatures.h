@@ -1,7 +1,7 @@
 #pragma once
 // Integrated mean curvature (Steiner formula) and pointwise principal curvatures.
 
-#include "geometry/mesh_view.h"
+#include "mesh/mesh_view.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
 #pragma once
 // Integrated mean-curvature normals ½ L P from cotan weights (triangles only).
 
-#include "geometry/mesh_view.h"
+#include "mesh/mesh_view.h"
 #include "geometrycentral/utilities/vector3.h"
 
 namespace geometrycentral {

@@ -1,7 +1,7 @@
 #pragma once
 // Face and vertex normals from vertex positions (any polygon).
 
-#include "geometry/mesh_view.h"
+#include "mesh/mesh_view.h"
 #include "geometrycentral/utilities/vector3.h"
 
 namespace geometrycentral {

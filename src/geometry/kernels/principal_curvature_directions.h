@@ -2,7 +2,7 @@
 // Principal curvature directions as 2-symmetric tangent fields (Vector2 read as complex numbers,
 // the direction angle doubled), in the vertex and face frames of the intrinsic tangent spaces.
 
-#include "geometry/mesh_view.h"
+#include "mesh/mesh_view.h"
 #include "geometrycentral/utilities/vector2.h"
 
 namespace geometrycentral {

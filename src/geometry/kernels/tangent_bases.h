@@ -2,7 +2,7 @@
 // World-space tangent bases (X, Y) of the intrinsic face and vertex frames: a tangent vector
 // (a, b) of the frame is a X + b Y in R³. Both are orthonormal with X × Y = the unit normal.
 
-#include "geometry/mesh_view.h"
+#include "mesh/mesh_view.h"
 #include "geometrycentral/utilities/vector2.h"
 #include "geometrycentral/utilities/vector3.h"
 

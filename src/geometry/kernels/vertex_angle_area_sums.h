@@ -3,7 +3,7 @@
 // them. Arrays are indexed by raw element index; corners share the halfedge numbering. These
 // work on polygons too (the areas and angles may come from the embedded overrides).
 
-#include "geometry/mesh_view.h"
+#include "mesh/mesh_view.h"
 
 namespace geometrycentral {
 namespace surface {

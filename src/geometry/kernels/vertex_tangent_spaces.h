@@ -17,7 +17,7 @@
 //   entered). Other vertices (non-manifold, or inconsistently oriented faces) keep NaN.
 // Faces may be polygons: the next outgoing halfedge is twin(prev(h)).
 
-#include "geometry/mesh_view.h"
+#include "mesh/mesh_view.h"
 #include "geometrycentral/utilities/vector2.h"
 
 namespace geometrycentral {

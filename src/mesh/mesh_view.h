@@ -11,6 +11,7 @@ namespace surface {
 
 struct MeshView {
   size_t nVertices, nHalfedges, nEdges, nFaces;
+  size_t nBoundaryLoops; // manifold meshes: loop b starts at fHalfedge[nFaces + b]
   const size_t* heNext;
   const size_t* heVertex;
   const size_t* heFace;
@@ -26,7 +27,7 @@ struct MeshView {
 
   explicit MeshView(const SurfaceMesh& mesh)
       : nVertices(mesh.nVerticesCapacity()), nHalfedges(mesh.nHalfedgesCapacity()), nEdges(mesh.nEdgesCapacity()),
-        nFaces(mesh.nFacesCapacity()), heNext(mesh.rawHalfedgeNext().data()), heVertex(mesh.rawHalfedgeVertex().data()),
+        nFaces(mesh.nFacesCapacity()), nBoundaryLoops(mesh.nBoundaryLoopsCapacity()), heNext(mesh.rawHalfedgeNext().data()), heVertex(mesh.rawHalfedgeVertex().data()),
         heFace(mesh.rawHalfedgeFace().data()), heEdge(mesh.rawHalfedgeEdge().data()),
         heSibling(mesh.rawHalfedgeSibling().data()), vHalfedge(mesh.rawVertexHalfedge().data()),
         fHalfedge(mesh.rawFaceHalfedge().data()), eHalfedge(mesh.rawEdgeHalfedge().data()),

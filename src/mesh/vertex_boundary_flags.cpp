@@ -1,5 +1,4 @@
-#include "geometry/kernels/vertex_boundary_flags.h"
-#include "utilities/parallel_for.h"
+#include "mesh/vertex_boundary_flags.h"
 
 namespace geometrycentral {
 namespace surface {
@@ -7,9 +6,14 @@ namespace surface {
 std::vector<char> vertexBoundaryFlags(const MeshView& m) {
   std::vector<char> isBoundary(m.nVertices, 0);
   if (m.implicitTwin) {
-    // A boundary vertex's v.halfedge() leaves it along the boundary, with its twin exterior.
-    MESHQ_PARALLEL_FOR(m.nVertices)
-    for (size_t v = 0; v < m.nVertices; v++) isBoundary[v] = !m.isInterior(m.twin(m.vHalfedge[v]));
+    for (size_t b = 0; b < m.nBoundaryLoops; b++) {
+      const size_t first = m.fHalfedge[m.nFaces + b];
+      size_t h = first;
+      do {
+        isBoundary[m.tail(h)] = 1;
+        h = m.heNext[h];
+      } while (h != first);
+    }
   } else {
     // Both ends of every boundary edge; a serial scatter (each vertex may be marked several times).
     for (size_t h = 0; h < m.nHalfedges; h++) {

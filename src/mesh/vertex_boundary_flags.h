@@ -1,8 +1,9 @@
 #pragma once
-// Which vertices lie on the boundary: on a ManifoldSurfaceMesh, those whose v.halfedge() has an
-// exterior twin; on a general mesh, those with an incident boundary edge (a single halfedge).
+// Which vertices lie on the boundary: on a ManifoldSurfaceMesh, the vertices of its boundary loops
+// (O(boundary) after zeroing the flags); on a general mesh, those with an incident boundary edge (a
+// single halfedge).
 
-#include "geometry/mesh_view.h"
+#include "mesh/mesh_view.h"
 
 #include <vector>
 
