@@ -152,6 +152,13 @@ void checkWritable(const SimplePolygonMesh& mesh, const char* writer) {
 
 void readMesh(const char* data, size_t size, const std::string& type, const std::string& source,
               SimplePolygonMesh& out) {
+  out.clear();
+  FlatSoup soup;
+  readMesh(data, size, type, source, soup);
+  toSimplePolygonMesh(std::move(soup), out);
+}
+
+void readMesh(const char* data, size_t size, const std::string& type, const std::string& source, FlatSoup& out) {
   checkMeshType(type, source);
   if (type == "obj") {
     readObj(data, size, source, out);

@@ -7,8 +7,11 @@
 //   "<source>, byte offset <n>: <what>"   (binary formats; offsets counted from 0)
 //   "<source>: <what>"                    (whole-file problems)
 // Readers fill `out` from scratch, keep the file's vertex and face order, and never merge or drop.
+// They write the flat soup of io/flat_soup.h; the SimplePolygonMesh forms convert it.
 
 #include "geometrycentral/surface/simple_polygon_mesh.h"
+
+#include "io/flat_soup.h"
 
 #include <cstddef>
 #include <ostream>
@@ -40,6 +43,7 @@ std::string detectMeshType(const std::string& filename);
 void checkMeshType(const std::string& type, const std::string& source);
 
 // Parses `data` as `type` (checked with checkMeshType).
+void readMesh(const char* data, size_t size, const std::string& type, const std::string& source, FlatSoup& out);
 void readMesh(const char* data, size_t size, const std::string& type, const std::string& source,
               SimplePolygonMesh& out);
 
@@ -49,17 +53,19 @@ using PropertyList = std::vector<std::pair<std::string, std::vector<double>>>;
 // OBJ: v, vt, vn, f (i, i/t, i/t/n, i//n; negative = relative to the vertices read so far), any
 // degree; g/o/s/usemtl/mtllib/l/p and other known records are ignored, unknown records rejected.
 // Parsed in parallel; the result does not depend on the thread count.
-void readObj(const char* data, size_t size, const std::string& source, SimplePolygonMesh& out);
+void readObj(const char* data, size_t size, const std::string& source, FlatSoup& out);
 // PLY ascii / binary_little_endian / binary_big_endian. If `vertexProps` / `faceProps` are given
 // they receive every scalar vertex property other than x, y, z and every scalar face property,
 // as doubles, in header order.
+void readPly(const char* data, size_t size, const std::string& source, FlatSoup& out,
+             PropertyList* vertexProps = nullptr, PropertyList* faceProps = nullptr);
 void readPly(const char* data, size_t size, const std::string& source, SimplePolygonMesh& out,
              PropertyList* vertexProps = nullptr, PropertyList* faceProps = nullptr);
 // OFF and its COFF / NOFF / STOFF variants (extra per-vertex and per-face columns are ignored).
-void readOff(const char* data, size_t size, const std::string& source, SimplePolygonMesh& out);
+void readOff(const char* data, size_t size, const std::string& source, FlatSoup& out);
 // STL, ASCII or binary (binary is recognised by its exact size even when the header says "solid").
 // Every triangle gets three new vertices, reversed if its geometric normal opposes the stored one.
-void readStl(const char* data, size_t size, const std::string& source, SimplePolygonMesh& out);
+void readStl(const char* data, size_t size, const std::string& source, FlatSoup& out);
 
 // Throws unless every polygon index is < nVertices() and paramCoordinates, when present, is shaped
 // like polygons; `writer` names the caller in the message.

@@ -1,4 +1,5 @@
-// meshio: files <-> SurfaceMesh + VertexPositionGeometry, on top of SimplePolygonMesh.
+// meshio: files <-> SurfaceMesh + VertexPositionGeometry. Meshes without UVs are built from the
+// readers' flat soup, the others (and every writer) go through SimplePolygonMesh.
 
 #include "geometrycentral/surface/meshio.h"
 
@@ -22,12 +23,28 @@ SimplePolygonMesh loadSoup(const std::string& filename, std::string type) {
   return soup;
 }
 
-SimplePolygonMesh loadSoup(std::istream& in, const std::string& type) {
-  SimplePolygonMesh soup;
-  soup.readMeshFromFile(in, type);
-  soup.stripUnusedVertices();
-  if (type == "stl") soup.mergeIdenticalVertices();
+// The same for the meshes without UVs, through the flat soup (io/flat_soup.h): the same cleaning,
+// without the per-face lists.
+io::FlatSoup loadFlatSoup(const io::FileBuffer& buffer, const std::string& type, const std::string& source) {
+  io::FlatSoup soup;
+  io::readMesh(buffer.begin(), buffer.size, type, source, soup);
+  io::stripUnusedVertices(soup);
+  if (type == "stl") io::mergeIdenticalVertices(soup);
   return soup;
+}
+
+io::FlatSoup loadFlatSoup(const std::string& filename, std::string type) {
+  if (type.empty()) {
+    type = io::detectMeshType(filename);
+  } else {
+    io::checkMeshType(type, filename);
+  }
+  return loadFlatSoup(io::readWholeFile(filename), type, filename);
+}
+
+io::FlatSoup loadFlatSoup(std::istream& in, const std::string& type) {
+  io::checkMeshType(type, "<stream>");
+  return loadFlatSoup(io::readWholeStream(in), type, "<stream>");
 }
 
 // Runs a mesh construction, prefixing any error with the file it came from.
@@ -38,6 +55,20 @@ auto buildNamed(const std::string& source, Build build) -> decltype(build()) {
   } catch (const std::runtime_error& e) {
     throw std::runtime_error(source + ": " + e.what());
   }
+}
+
+// The mesh (SurfaceMesh or ManifoldSurfaceMesh) and its geometry from a cleaned flat soup, which
+// is consumed. Cleaning leaves no unreferenced vertex, so the positions match the mesh's vertices.
+template <typename MeshT>
+std::tuple<std::unique_ptr<MeshT>, std::unique_ptr<VertexPositionGeometry>> buildFromFlatSoup(io::FlatSoup soup,
+                                                                                              const std::string& source) {
+  std::unique_ptr<MeshT> mesh = buildNamed(source, [&] { return std::unique_ptr<MeshT>(new MeshT(soup.polygons())); });
+  std::vector<size_t>().swap(soup.faceStart);
+  std::vector<uint32_t>().swap(soup.corners);
+  std::unique_ptr<VertexPositionGeometry> geometry(new VertexPositionGeometry(*mesh));
+  Vector3* positions = geometry->inputVertexPositions.raw().data();
+  std::copy(soup.positions.begin(), soup.positions.begin() + mesh->nVertices(), positions);
+  return std::make_tuple(std::move(mesh), std::move(geometry));
 }
 
 // The mesh as a soup: vertices in dense index order, corners from f.halfedge().
@@ -67,28 +98,22 @@ SimplePolygonMesh toSoup(SurfaceMesh& mesh, EmbeddedGeometryInterface& geometry,
 
 std::tuple<std::unique_ptr<SurfaceMesh>, std::unique_ptr<VertexPositionGeometry>> readSurfaceMesh(std::string filename,
                                                                                                   std::string type) {
-  SimplePolygonMesh soup = loadSoup(filename, type);
-  return buildNamed(filename, [&] { return makeSurfaceMeshAndGeometry(soup.polygons, soup.vertexCoordinates); });
+  return buildFromFlatSoup<SurfaceMesh>(loadFlatSoup(filename, type), filename);
 }
 
 std::tuple<std::unique_ptr<SurfaceMesh>, std::unique_ptr<VertexPositionGeometry>> readSurfaceMesh(std::istream& in,
                                                                                                   std::string type) {
-  SimplePolygonMesh soup = loadSoup(in, type);
-  return buildNamed("<stream>", [&] { return makeSurfaceMeshAndGeometry(soup.polygons, soup.vertexCoordinates); });
+  return buildFromFlatSoup<SurfaceMesh>(loadFlatSoup(in, type), "<stream>");
 }
 
 std::tuple<std::unique_ptr<ManifoldSurfaceMesh>, std::unique_ptr<VertexPositionGeometry>>
 readManifoldSurfaceMesh(std::string filename, std::string type) {
-  SimplePolygonMesh soup = loadSoup(filename, type);
-  return buildNamed(filename,
-                    [&] { return makeManifoldSurfaceMeshAndGeometry(soup.polygons, soup.vertexCoordinates); });
+  return buildFromFlatSoup<ManifoldSurfaceMesh>(loadFlatSoup(filename, type), filename);
 }
 
 std::tuple<std::unique_ptr<ManifoldSurfaceMesh>, std::unique_ptr<VertexPositionGeometry>>
 readManifoldSurfaceMesh(std::istream& in, std::string type) {
-  SimplePolygonMesh soup = loadSoup(in, type);
-  return buildNamed("<stream>",
-                    [&] { return makeManifoldSurfaceMeshAndGeometry(soup.polygons, soup.vertexCoordinates); });
+  return buildFromFlatSoup<ManifoldSurfaceMesh>(loadFlatSoup(in, type), "<stream>");
 }
 
 std::tuple<std::unique_ptr<ManifoldSurfaceMesh>, std::unique_ptr<VertexPositionGeometry>,

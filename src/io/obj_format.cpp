@@ -3,7 +3,9 @@
 // Reading is parallel and deterministic. The buffer is cut into chunks at line boundaries; a first
 // pass counts, per chunk, its lines and its v / vt / vn / f records; prefix sums of those counts
 // give every chunk its first line number and the global index of its first vertex, UV and face.
-// A second pass parses every chunk straight into the final arrays. A relative (negative) index in
+// A second pass parses every chunk straight into the final arrays (positions and face degrees; the
+// corners of each chunk go to a buffer of its own, copied into place once the prefix sums of the
+// degrees give every chunk its first corner). A relative (negative) index in
 // a face resolves against the vertices read so far, i.e. the chunk's first vertex index plus the
 // vertices already read in the chunk, so the result never depends on the chunking. Each chunk
 // stops at its first error and the error of the earliest chunk is reported, which is the first
@@ -15,6 +17,7 @@
 // UVs: paramCoordinates is filled only if some face corner has a vt index; corners without one
 // get (0, 0).
 
+#include "io/flat_soup.h"
 #include "io/mesh_formats.h"
 #include "io/output_buffer.h"
 #include "io/text_scanner.h"
@@ -22,6 +25,7 @@
 #include <algorithm>
 #include <cstring>
 #include <exception>
+#include <numeric>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -128,18 +132,20 @@ struct ChunkBase {
   size_t line = 1, v = 0, vt = 0, vn = 0, f = 0;
 };
 
-// UV indices of the faces of one chunk that have any: face (global index) and one vt index per
-// corner (INVALID_IND where the corner has none), flattened.
-struct ChunkUVs {
-  std::vector<size_t> faces;
-  std::vector<size_t> cornerIndices;
+// What a chunk keeps aside: its corners (in face order), and for the faces that have any UV, the
+// face (global index) and one vt index per corner (INVALID_IND where the corner has none), flattened.
+struct ChunkOutput {
+  std::vector<uint32_t> corners;
+  std::vector<size_t> uvFaces;
+  std::vector<size_t> uvIndices;
 };
 
 class ChunkParser {
 public:
-  ChunkParser(TextScanner& scanner, const ChunkBase& base, const Totals& totals, SimplePolygonMesh& mesh,
-              std::vector<Vector2>& uvs, ChunkUVs& chunkUVs)
-      : sc_(scanner), totals_(totals), mesh_(mesh), uvs_(uvs), chunkUVs_(chunkUVs), nV_(base.v), nVT_(base.vt),
+  // Writes positions and, in faceStart[f + 1], the degree of face f.
+  ChunkParser(TextScanner& scanner, const ChunkBase& base, const Totals& totals, FlatSoup& soup,
+              std::vector<Vector2>& uvs, ChunkOutput& output)
+      : sc_(scanner), totals_(totals), soup_(soup), uvs_(uvs), out_(output), nV_(base.v), nVT_(base.vt),
         nVN_(base.vn), nF_(base.f) {}
 
   void run() {
@@ -169,7 +175,7 @@ private:
     p.y = sc_.lineDouble("y coordinate");
     p.z = sc_.lineDouble("z coordinate");
     sc_.skipNumbersToLineEnd(true, "vertex value (after x y z only numbers such as colours may follow)");
-    mesh_.vertexCoordinates[nV_++] = p;
+    soup_.positions[nV_++] = p;
   }
 
   // vt u [v [w]]
@@ -193,24 +199,23 @@ private:
 
   // f t1 t2 t3 ...  with tokens i, i/t, i/t/n, i//n (an empty t or n is allowed).
   void parseFace() {
-    corners_.clear();
+    const size_t first = out_.corners.size();
     cornerUVs_.clear();
     bool anyUV = false;
     while (!sc_.atLineEnd(true)) {
       std::string_view tok = sc_.token();
       size_t fields[3] = {INVALID_IND, INVALID_IND, INVALID_IND};
       splitFaceToken(tok, fields);
-      corners_.push_back(fields[0]);
+      out_.corners.push_back(uint32_t(fields[0])); // < totals_.v <= kMaxFlatVertices
       cornerUVs_.push_back(fields[1]);
       anyUV = anyUV || fields[1] != INVALID_IND;
     }
-    if (corners_.size() < 3) {
-      sc_.fail("face with " + std::to_string(corners_.size()) + " vertices (at least 3 are needed)");
-    }
-    mesh_.polygons[nF_].assign(corners_.begin(), corners_.end());
+    const size_t degree = out_.corners.size() - first;
+    if (degree < 3) sc_.fail("face with " + std::to_string(degree) + " vertices (at least 3 are needed)");
+    soup_.faceStart[nF_ + 1] = degree;
     if (anyUV) {
-      chunkUVs_.faces.push_back(nF_);
-      chunkUVs_.cornerIndices.insert(chunkUVs_.cornerIndices.end(), cornerUVs_.begin(), cornerUVs_.end());
+      out_.uvFaces.push_back(nF_);
+      out_.uvIndices.insert(out_.uvIndices.end(), cornerUVs_.begin(), cornerUVs_.end());
     }
     nF_++;
   }
@@ -262,33 +267,38 @@ private:
 
   TextScanner& sc_;
   const Totals& totals_;
-  SimplePolygonMesh& mesh_;
+  FlatSoup& soup_;
   std::vector<Vector2>& uvs_;
-  ChunkUVs& chunkUVs_;
+  ChunkOutput& out_;
   size_t nV_, nVT_, nVN_, nF_;
-  std::vector<size_t> corners_, cornerUVs_;
+  std::vector<size_t> cornerUVs_;
 };
 
-// Per-corner UVs for every face, once all vt records are known.
-void assembleUVs(const std::vector<ChunkUVs>& chunkUVs, const std::vector<Vector2>& uvs, SimplePolygonMesh& mesh) {
-  bool any = false;
-  for (const ChunkUVs& c : chunkUVs) any = any || !c.faces.empty();
-  if (!any) return;
-  const size_t nF = mesh.polygons.size();
-  const bool parallel = chunkUVs.size() > 1;
-  mesh.paramCoordinates.resize(nF);
-#pragma omp parallel for schedule(static) if (parallel)
-  for (long long f = 0; f < static_cast<long long>(nF); f++) {
-    mesh.paramCoordinates[f].assign(mesh.polygons[f].size(), Vector2{0., 0.});
+// Turns the degrees in faceStart into offsets and moves every chunk's corners into place.
+void assembleCorners(const std::vector<ChunkBase>& bases, std::vector<ChunkOutput>& chunks, FlatSoup& soup) {
+  std::partial_sum(soup.faceStart.begin(), soup.faceStart.end(), soup.faceStart.begin());
+  soup.corners.resize(soup.faceStart.back());
+#pragma omp parallel for schedule(dynamic, 1) if (chunks.size() > 1)
+  for (long long c = 0; c < static_cast<long long>(chunks.size()); c++) {
+    std::copy(chunks[c].corners.begin(), chunks[c].corners.end(), soup.corners.begin() + soup.faceStart[bases[c].f]);
+    std::vector<uint32_t>().swap(chunks[c].corners);
   }
-#pragma omp parallel for schedule(dynamic, 1) if (parallel)
-  for (long long c = 0; c < static_cast<long long>(chunkUVs.size()); c++) {
-    const ChunkUVs& chunk = chunkUVs[c];
-    size_t corner = 0;
-    for (size_t f : chunk.faces) {
-      for (Vector2& uv : mesh.paramCoordinates[f]) {
-        size_t idx = chunk.cornerIndices[corner++];
-        if (idx != INVALID_IND) uv = uvs[idx];
+}
+
+// Per-corner UVs, once all vt records are known and the corners are in place.
+void assembleUVs(const std::vector<ChunkOutput>& chunks, const std::vector<Vector2>& uvs, FlatSoup& soup) {
+  bool any = false;
+  for (const ChunkOutput& c : chunks) any = any || !c.uvFaces.empty();
+  if (!any) return;
+  soup.cornerUVs.assign(soup.corners.size(), Vector2{0., 0.});
+#pragma omp parallel for schedule(dynamic, 1) if (chunks.size() > 1)
+  for (long long c = 0; c < static_cast<long long>(chunks.size()); c++) {
+    const ChunkOutput& chunk = chunks[c];
+    size_t k = 0;
+    for (size_t f : chunk.uvFaces) {
+      for (size_t corner = soup.faceStart[f]; corner < soup.faceStart[f + 1]; corner++) {
+        size_t idx = chunk.uvIndices[k++];
+        if (idx != INVALID_IND) soup.cornerUVs[corner] = uvs[idx];
       }
     }
   }
@@ -296,7 +306,7 @@ void assembleUVs(const std::vector<ChunkUVs>& chunkUVs, const std::vector<Vector
 
 } // namespace
 
-void readObj(const char* data, size_t size, const std::string& source, SimplePolygonMesh& out) {
+void readObj(const char* data, size_t size, const std::string& source, FlatSoup& out) {
   out.clear();
   if (size == 0) throwFileError(source, "file is empty");
 
@@ -318,18 +328,19 @@ void readObj(const char* data, size_t size, const std::string& source, SimplePol
   }
   const Totals totals{bases.back().v + counts.back().v, bases.back().vt + counts.back().vt,
                       bases.back().vn + counts.back().vn};
-  out.vertexCoordinates.resize(totals.v);
-  out.polygons.resize(bases.back().f + counts.back().f);
+  checkFlatVertexCount(totals.v, source);
+  out.positions.resize(totals.v);
+  out.faceStart.assign(bases.back().f + counts.back().f + 1, 0);
   std::vector<Vector2> uvs(totals.vt);
 
   // Pass 2: parse every chunk into place; keep each chunk's first error.
-  std::vector<ChunkUVs> chunkUVs(nChunks);
+  std::vector<ChunkOutput> chunks(nChunks);
   std::vector<std::exception_ptr> errors(nChunks);
 #pragma omp parallel for schedule(dynamic, 1) if (nChunks > 1)
   for (long long c = 0; c < static_cast<long long>(nChunks); c++) {
     try {
       TextScanner scanner(starts[c], starts[c + 1], source, bases[c].line);
-      ChunkParser(scanner, bases[c], totals, out, uvs, chunkUVs[c]).run();
+      ChunkParser(scanner, bases[c], totals, out, uvs, chunks[c]).run();
     } catch (...) {
       errors[c] = std::current_exception();
     }
@@ -341,7 +352,8 @@ void readObj(const char* data, size_t size, const std::string& source, SimplePol
     }
   }
   if (totals.v == 0) throwFileError(source, "no vertices ('v' records) found; this is not an OBJ mesh");
-  assembleUVs(chunkUVs, uvs, out);
+  assembleCorners(bases, chunks, out);
+  assembleUVs(chunks, uvs, out);
 }
 
 void writeObj(const SimplePolygonMesh& mesh, std::ostream& os) {

@@ -7,6 +7,7 @@
 // skipped. Each vertex and face is one line. 4OFF / nOFF (other dimensions) and binary OFF are
 // rejected, as is anything but blanks and comments after the last face.
 
+#include "io/flat_soup.h"
 #include "io/mesh_formats.h"
 #include "io/output_buffer.h"
 #include "io/text_scanner.h"
@@ -72,7 +73,7 @@ void readHeader(TextScanner& sc) {
 
 } // namespace
 
-void readOff(const char* data, size_t size, const std::string& source, SimplePolygonMesh& out) {
+void readOff(const char* data, size_t size, const std::string& source, FlatSoup& out) {
   out.clear();
   if (size == 0) throwFileError(source, "file is empty");
   TextScanner sc(data, data + size, source);
@@ -84,8 +85,8 @@ void readOff(const char* data, size_t size, const std::string& source, SimplePol
   // Reserve only what the rest of the file could hold (a vertex line takes at least 6 bytes,
   // "0 0 0\n", a face line 8), so absurd counts cost nothing before they fail.
   const size_t left = size_t(sc.end() - sc.position());
-  out.vertexCoordinates.reserve(std::min(nV, left / 6));
-  out.polygons.reserve(std::min(nF, left / 8));
+  out.positions.reserve(std::min(nV, left / 6));
+  out.faceStart.reserve(std::min(nF, left / 8) + 1);
   for (size_t i = 0; i < nV; i++) {
     if (!nextDataLine(sc)) {
       sc.fail("unexpected end of file: " + std::to_string(i) + " of " + std::to_string(nV) + " vertices read");
@@ -95,8 +96,9 @@ void readOff(const char* data, size_t size, const std::string& source, SimplePol
     p.y = sc.lineDouble("y coordinate");
     p.z = sc.lineDouble("z coordinate");
     sc.skipNumbersToLineEnd(true, "vertex value (after x y z only numbers such as colours may follow)");
-    out.vertexCoordinates.push_back(p);
+    out.positions.push_back(p);
   }
+  checkFlatVertexCount(nV, source); // after the vertices, so that a bad count fails as truncation
 
   for (size_t i = 0; i < nF; i++) {
     if (!nextDataLine(sc)) {
@@ -107,16 +109,16 @@ void readOff(const char* data, size_t size, const std::string& source, SimplePol
     if (degree > size_t(sc.end() - sc.position()) / 2) {
       sc.fail("face vertex count " + std::to_string(degree) + " exceeds the rest of the file");
     }
-    std::vector<size_t> face(degree);
-    for (size_t& v : face) {
-      v = sc.lineInteger<size_t>("vertex index");
+    for (size_t j = 0; j < degree; j++) {
+      size_t v = sc.lineInteger<size_t>("vertex index");
       if (v >= nV) {
         sc.fail("vertex index " + std::to_string(v) + " is out of range (the file has " + std::to_string(nV) +
                 " vertices; OFF indices start at 0)");
       }
+      out.corners.push_back(uint32_t(v));
     }
     sc.skipNumbersToLineEnd(true, "face value (after the indices only numbers such as colours may follow)");
-    out.polygons.push_back(std::move(face));
+    out.endFace();
   }
 
   if (nextDataLine(sc)) sc.fail("unexpected data " + quoteToken(sc.token()) + " after the last face");

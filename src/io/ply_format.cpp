@@ -4,8 +4,8 @@
 // with its declared type, so scalar face properties before or after the index list, lists with any
 // count type, extra elements (camera, edge, material, ...) and extra properties are all skipped
 // correctly. Roles:
-//   vertex     scalar x, y, z (any scalar type) -> vertexCoordinates
-//   face       list vertex_indices (or vertex_index) of integers -> polygons, each >= 3 vertices
+//   vertex     scalar x, y, z (any scalar type) -> positions
+//   face       list vertex_indices (or vertex_index) of integers -> faces, each >= 3 vertices
 //   tristrips  list vertex_indices of integers: strips, -1 restarts; turned into triangles with
 //              alternating winding (degenerate stitching triangles are dropped), appended in
 //              element order after / before the face element's polygons
@@ -13,6 +13,7 @@
 // file (each record needs a minimum size), so absurd counts fail fast; faces are reserved only as
 // far as the file could hold valid (3-vertex) faces.
 
+#include "io/flat_soup.h"
 #include "io/mesh_formats.h"
 #include "io/output_buffer.h"
 #include "io/text_scanner.h"
@@ -343,9 +344,9 @@ std::string recordContext(const PlyElement& e, size_t record) {
 template <typename Reader>
 class BodyParser {
 public:
-  BodyParser(Reader& reader, const PlyHeader& header, const std::string& source, size_t nVertices,
-             SimplePolygonMesh& mesh, PropertyList* vertexProps, PropertyList* faceProps)
-      : r_(reader), header_(header), source_(source), nV_(nVertices), mesh_(mesh), vertexProps_(vertexProps),
+  BodyParser(Reader& reader, const PlyHeader& header, const std::string& source, size_t nVertices, FlatSoup& soup,
+             PropertyList* vertexProps, PropertyList* faceProps)
+      : r_(reader), header_(header), source_(source), nV_(nVertices), soup_(soup), vertexProps_(vertexProps),
         faceProps_(faceProps) {}
 
   void run() {
@@ -437,7 +438,7 @@ private:
   void readVertices(const PlyElement& e) {
     size_t kx = requireScalar(e, "x"), ky = requireScalar(e, "y"), kz = requireScalar(e, "z");
     std::vector<std::vector<double>*> sinks = makeSinks(e, vertexProps_, {kx, ky, kz});
-    mesh_.vertexCoordinates.resize(size_t(e.count));
+    soup_.positions.resize(size_t(e.count));
     std::vector<double> values(e.properties.size());
     std::vector<long long> unused;
     for (size_t i = 0; i < e.count; i++) {
@@ -447,7 +448,7 @@ private:
       if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
         r_.fail(recordContext(e, i) + ": non-finite vertex coordinate (NaN and infinite values are rejected)", where);
       }
-      mesh_.vertexCoordinates[i] = p;
+      soup_.positions[i] = p;
       storeScalars(sinks, values, i);
     }
   }
@@ -472,22 +473,24 @@ private:
     return k;
   }
 
-  // Checks and converts one index of a face or strip.
-  size_t checkedIndex(long long idx, const PlyElement& e, size_t record, size_t where) {
+  // Checks and converts one index of a face or strip (any index below nV_ fits: PLY integers have
+  // at most 32 bits).
+  uint32_t checkedIndex(long long idx, const PlyElement& e, size_t record, size_t where) {
     if (idx < 0 || static_cast<unsigned long long>(idx) >= nV_) {
       r_.fail(recordContext(e, record) + ": vertex index " + std::to_string(idx) + " is out of range (the file has " +
                   std::to_string(nV_) + " vertices)",
               where);
     }
-    return size_t(idx);
+    return uint32_t(idx);
   }
 
-  // Appends the element's faces to the polygons read so far.
+  // Appends the element's faces to the faces read so far.
   void readFaces(const PlyElement& e) {
     size_t kList = requireIndexList(e);
     std::vector<std::vector<double>*> sinks = makeSinks(e, faceProps_, {kList});
-    const size_t plausible = r_.remaining() / Reader::minRecordBytes(e, 3);
-    mesh_.polygons.reserve(mesh_.polygons.size() + std::min(size_t(e.count), plausible));
+    const size_t plausible = std::min(size_t(e.count), r_.remaining() / Reader::minRecordBytes(e, 3));
+    soup_.faceStart.reserve(soup_.faceStart.size() + plausible);
+    soup_.corners.reserve(soup_.corners.size() + 3 * plausible);
     std::vector<double> values(e.properties.size());
     std::vector<long long> list;
     for (size_t i = 0; i < e.count; i++) {
@@ -498,9 +501,8 @@ private:
                     " vertices (at least 3 are needed)",
                 where);
       }
-      std::vector<size_t> face(list.size());
-      for (size_t j = 0; j < list.size(); j++) face[j] = checkedIndex(list[j], e, i, where);
-      mesh_.polygons.push_back(std::move(face));
+      for (long long idx : list) soup_.corners.push_back(checkedIndex(idx, e, i, where));
+      soup_.endFace();
       storeScalars(sinks, values, i);
     }
   }
@@ -523,9 +525,11 @@ private:
         checkedIndex(list[j], e, i, where);
         size_t pos = j - runStart;
         if (pos < 2) continue;
-        size_t a = size_t(list[j - 2]), b = size_t(list[j - 1]), c = size_t(list[j]);
+        uint32_t a = uint32_t(list[j - 2]), b = uint32_t(list[j - 1]), c = uint32_t(list[j]);
         if (pos % 2 == 1) std::swap(a, b);
-        if (a != b && b != c && a != c) mesh_.polygons.push_back({a, b, c});
+        if (a == b || b == c || a == c) continue;
+        soup_.corners.insert(soup_.corners.end(), {a, b, c});
+        soup_.endFace();
       }
     }
   }
@@ -541,7 +545,7 @@ private:
   const PlyHeader& header_;
   const std::string& source_;
   size_t nV_;
-  SimplePolygonMesh& mesh_;
+  FlatSoup& soup_;
   PropertyList* vertexProps_;
   PropertyList* faceProps_;
 };
@@ -554,7 +558,7 @@ size_t vertexCount(const PlyHeader& header, const std::string& source) {
 }
 
 template <typename Reader>
-void parseBody(Reader& reader, const PlyHeader& header, const std::string& source, SimplePolygonMesh& out,
+void parseBody(Reader& reader, const PlyHeader& header, const std::string& source, FlatSoup& out,
                PropertyList* vertexProps, PropertyList* faceProps) {
   BodyParser<Reader>(reader, header, source, vertexCount(header, source), out, vertexProps, faceProps).run();
 }
@@ -597,8 +601,8 @@ void putValue(OutputBuffer& out, bool binary, double value, bool first) {
 
 } // namespace
 
-void readPly(const char* data, size_t size, const std::string& source, SimplePolygonMesh& out,
-             PropertyList* vertexProps, PropertyList* faceProps) {
+void readPly(const char* data, size_t size, const std::string& source, FlatSoup& out, PropertyList* vertexProps,
+             PropertyList* faceProps) {
   out.clear();
   if (vertexProps) vertexProps->clear();
   if (faceProps) faceProps->clear();
@@ -617,6 +621,14 @@ void readPly(const char* data, size_t size, const std::string& source, SimplePol
     throw;
   }
   if (out.nVertices() == 0) throwFileError(source, "the PLY file has no vertices");
+}
+
+void readPly(const char* data, size_t size, const std::string& source, SimplePolygonMesh& out,
+             PropertyList* vertexProps, PropertyList* faceProps) {
+  out.clear();
+  FlatSoup soup;
+  readPly(data, size, source, soup, vertexProps, faceProps);
+  toSimplePolygonMesh(std::move(soup), out);
 }
 
 void writePly(const SimplePolygonMesh& mesh, std::ostream& os, bool binary, const PropertyList& vertexProps,

@@ -2,6 +2,7 @@
 
 #include "geometrycentral/surface/simple_polygon_mesh.h"
 
+#include "io/flat_soup.h"
 #include "io/mesh_formats.h"
 
 #include <algorithm>
@@ -31,13 +32,6 @@ SimplePolygonMesh::SimplePolygonMesh(const std::vector<std::vector<size_t>>& pol
 // ---------------------------------------------------------------- cleaning
 
 namespace {
-
-// Lexicographic order on positions, for grouping identical ones.
-bool positionLess(const Vector3& a, const Vector3& b) {
-  if (a.x != b.x) return a.x < b.x;
-  if (a.y != b.y) return a.y < b.y;
-  return a.z < b.z;
-}
 
 // Keeps the faces whose `keep` flag is set (and their UVs).
 void keepFaces(SimplePolygonMesh& mesh, const std::vector<char>& keep) {
@@ -80,45 +74,14 @@ void checkUVShape(const SimplePolygonMesh& mesh, const char* caller) {
 } // namespace
 
 void SimplePolygonMesh::mergeIdenticalVertices() {
-  // Sort the ids of vertices by position (ties by id), so each run of equal positions starts at its
-  // first occurrence; then number the distinct positions in order of first occurrence. Vertices with
-  // a NaN coordinate equal nothing and are kept as they are.
   const size_t nV = vertexCoordinates.size();
-  std::vector<size_t> representative(nV); // first occurrence of each vertex's position
-  std::iota(representative.begin(), representative.end(), size_t(0));
-  std::vector<size_t> order;
-  order.reserve(nV);
-  for (size_t v = 0; v < nV; v++) {
-    const Vector3& p = vertexCoordinates[v];
-    if (!std::isnan(p.x) && !std::isnan(p.y) && !std::isnan(p.z)) order.push_back(v);
-  }
-  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) {
-    const Vector3& pa = vertexCoordinates[a];
-    const Vector3& pb = vertexCoordinates[b];
-    if (positionLess(pa, pb)) return true;
-    if (positionLess(pb, pa)) return false;
-    return a < b;
-  });
-  for (size_t i = 1; i < order.size(); i++) {
-    if (vertexCoordinates[order[i]] == vertexCoordinates[order[i - 1]]) {
-      representative[order[i]] = representative[order[i - 1]];
-    }
-  }
-  std::vector<size_t> newIndex(nV, INVALID_IND);
-  std::vector<Vector3> merged;
-  for (size_t v = 0; v < nV; v++) {
-    if (representative[v] == v) {
-      newIndex[v] = merged.size();
-      merged.push_back(vertexCoordinates[v]);
-    }
-  }
+  const std::vector<size_t> newIndex = io::mergeEqualPositions(vertexCoordinates);
   for (std::vector<size_t>& face : polygons) {
     for (size_t& v : face) {
       GC_SAFETY_ASSERT(v < nV, "polygon index " + std::to_string(v) + " >= number of vertices " + std::to_string(nV));
-      v = newIndex[representative[v]];
+      v = newIndex[v];
     }
   }
-  vertexCoordinates = std::move(merged);
 }
 
 std::vector<size_t> SimplePolygonMesh::stripUnusedVertices() {
@@ -130,14 +93,7 @@ std::vector<size_t> SimplePolygonMesh::stripUnusedVertices() {
       used[v] = true;
     }
   }
-  std::vector<size_t> newIndex(nV, INVALID_IND);
-  size_t next = 0;
-  for (size_t v = 0; v < nV; v++) {
-    if (!used[v]) continue;
-    newIndex[v] = next;
-    vertexCoordinates[next++] = vertexCoordinates[v];
-  }
-  vertexCoordinates.resize(next);
+  std::vector<size_t> newIndex = io::compactUsedVertices(vertexCoordinates, used);
   for (std::vector<size_t>& face : polygons) {
     for (size_t& v : face) v = newIndex[v];
   }

@@ -6,12 +6,13 @@
 // allowed); anything else is an error (there is no fallback from a broken ASCII file to binary).
 // Every triangle gets three new vertices (v1, v2, v3), reversed to (v3, v2, v1) when its geometric
 // normal (v2 - v1) x (v3 - v1) has a negative dot product with the stored normal. Callers that want
-// shared vertices call SimplePolygonMesh::mergeIdenticalVertices().
+// shared vertices merge identical ones (readSurfaceMesh does).
 // ASCII grammar (keywords in any case, whitespace-separated, several solids allowed):
 //   solid [name] { facet normal nx ny nz outer loop vertex x y z (x3) endloop endfacet } endsolid [name]
 // A stored normal may be non-finite (some exporters write nan for degenerate facets); it then
 // orients nothing. Vertex coordinates must be finite.
 
+#include "io/flat_soup.h"
 #include "io/mesh_formats.h"
 #include "io/output_buffer.h"
 #include "io/text_scanner.h"
@@ -40,16 +41,16 @@ float readFloatLE(const unsigned char* b) {
 }
 
 // Appends triangle (a, b, c) with the orientation rule above.
-void addTriangle(SimplePolygonMesh& mesh, Vector3 normal, Vector3 a, Vector3 b, Vector3 c) {
-  size_t first = mesh.vertexCoordinates.size();
-  mesh.vertexCoordinates.push_back(a);
-  mesh.vertexCoordinates.push_back(b);
-  mesh.vertexCoordinates.push_back(c);
+// The readers check the vertex count against kMaxFlatVertices first.
+void addTriangle(FlatSoup& soup, Vector3 normal, Vector3 a, Vector3 b, Vector3 c) {
+  const uint32_t first = uint32_t(soup.positions.size());
+  soup.positions.insert(soup.positions.end(), {a, b, c});
   if (dot(cross(b - a, c - a), normal) < 0) {
-    mesh.polygons.push_back({first + 2, first + 1, first});
+    soup.corners.insert(soup.corners.end(), {first + 2, first + 1, first});
   } else {
-    mesh.polygons.push_back({first, first + 1, first + 2});
+    soup.corners.insert(soup.corners.end(), {first, first + 1, first + 2});
   }
+  soup.endFace();
 }
 
 bool binarySizeMatches(const char* data, size_t size) {
@@ -66,12 +67,14 @@ bool startsWithSolid(const char* data, size_t size) {
          (size_t(end - p) == 5 || isSpace(p[5]));
 }
 
-void readBinaryStl(const char* data, const std::string& source, SimplePolygonMesh& out) {
+void readBinaryStl(const char* data, const std::string& source, FlatSoup& out) {
   const unsigned char* bytes = reinterpret_cast<const unsigned char*>(data);
   size_t count = readUint32LE(bytes + 80);
   if (count == 0) throwOffsetError(source, 80, "the binary STL file contains no triangles");
-  out.vertexCoordinates.reserve(3 * count);
-  out.polygons.reserve(count);
+  checkFlatVertexCount(3 * count, source);
+  out.positions.reserve(3 * count);
+  out.faceStart.reserve(count + 1);
+  out.corners.reserve(3 * count);
   for (size_t t = 0; t < count; t++) {
     const unsigned char* record = bytes + binaryHeaderBytes + binaryTriangleBytes * t;
     Vector3 v[4]; // normal, then the three corners
@@ -121,7 +124,7 @@ Vector3 readAsciiNormal(TextScanner& sc) {
   return n;
 }
 
-void readFacet(TextScanner& sc, SimplePolygonMesh& out) {
+void readFacet(TextScanner& sc, FlatSoup& out) {
   expectKeyword(sc, "normal");
   Vector3 normal = readAsciiNormal(sc);
   expectKeyword(sc, "outer");
@@ -144,7 +147,7 @@ void skipRestOfLine(TextScanner& sc) {
   if (!sc.atEnd() && *sc.position() != '\n') sc.nextLine();
 }
 
-void readAsciiStl(const char* data, size_t size, const std::string& source, SimplePolygonMesh& out) {
+void readAsciiStl(const char* data, size_t size, const std::string& source, FlatSoup& out) {
   TextScanner sc(data, data + size, source);
   while (sc.skipWhitespace()) {
     expectKeyword(sc, "solid");
@@ -154,6 +157,7 @@ void readAsciiStl(const char* data, size_t size, const std::string& source, Simp
       std::string_view tok = sc.token();
       if (equalsIgnoreCase(tok, "endsolid")) break;
       if (!equalsIgnoreCase(tok, "facet")) sc.fail("expected 'facet' or 'endsolid', found " + quoteToken(tok));
+      checkFlatVertexCount(out.nVertices() + 3, source);
       readFacet(sc, out);
     }
     skipRestOfLine(sc); // the name after endsolid
@@ -163,7 +167,7 @@ void readAsciiStl(const char* data, size_t size, const std::string& source, Simp
 
 } // namespace
 
-void readStl(const char* data, size_t size, const std::string& source, SimplePolygonMesh& out) {
+void readStl(const char* data, size_t size, const std::string& source, FlatSoup& out) {
   out.clear();
   if (size == 0) throwFileError(source, "file is empty");
   try {

@@ -6,6 +6,7 @@
 
 #include "mesh/fresh_arrays.h"
 #include "mesh/index_grouping.h"
+#include "mesh/polygon_source.h"
 
 #include <algorithm>
 #include <deque>
@@ -26,19 +27,21 @@ struct SideTable {
   }
 };
 
-SideTable makeSideTable(const std::vector<std::vector<size_t>>& polygons) {
+template <typename Polygons>
+SideTable makeSideTable(const Polygons& polygons) {
   SideTable t;
   t.faceOffset.resize(polygons.size() + 1, 0);
-  for (size_t f = 0; f < polygons.size(); f++) t.faceOffset[f + 1] = t.faceOffset[f] + polygons[f].size();
+  for (size_t f = 0; f < polygons.size(); f++) t.faceOffset[f + 1] = t.faceOffset[f] + polygons.degree(f);
   size_t nS = t.faceOffset.back();
   t.tail.resize(nS);
   t.tip.resize(nS);
   for (size_t f = 0; f < polygons.size(); f++) {
-    const auto& poly = polygons[f];
-    for (size_t i = 0; i < poly.size(); i++) {
+    const size_t degree = polygons.degree(f);
+    const auto* poly = polygons.corners(f);
+    for (size_t i = 0; i < degree; i++) {
       size_t s = t.faceOffset[f] + i;
       t.tail[s] = poly[i];
-      t.tip[s] = poly[(i + 1) % poly.size()];
+      t.tip[s] = poly[(i + 1) % degree];
     }
   }
   return t;
@@ -130,7 +133,8 @@ namespace {
 // twinSide of every side: its reverse side, INVALID_IND on the boundary; throws on a non-manifold
 // edge or inconsistent orientation. The side tables live only here, so they are freed before the
 // mesh arrays are built.
-std::vector<size_t> glueReverseSides(const std::vector<std::vector<size_t>>& polygons, size_t nV) {
+template <typename Polygons>
+std::vector<size_t> glueReverseSides(const Polygons& polygons, size_t nV) {
   SideTable sides = makeSideTable(polygons);
   const size_t nS = sides.tail.size();
 
@@ -172,16 +176,12 @@ std::vector<size_t> glueReverseSides(const std::vector<std::vector<size_t>>& pol
 
 } // namespace
 
-ManifoldSurfaceMesh::ManifoldSurfaceMesh(const std::vector<std::vector<size_t>>& polygons) : SurfaceMesh(true) {
-  const size_t nV = validatePolygons(polygons);
-  buildFromTwinSides(polygons, nV, glueReverseSides(polygons, nV));
-}
-
 ManifoldSurfaceMesh::ManifoldSurfaceMesh(const std::vector<std::vector<size_t>>& polygons,
                                          const std::vector<std::vector<std::tuple<size_t, size_t>>>& twins)
     : SurfaceMesh(true) {
-  const size_t nV = validatePolygons(polygons);
-  SideTable sides = makeSideTable(polygons);
+  const detail::NestedPolygons source{polygons};
+  const size_t nV = detail::validatePolygons(source);
+  SideTable sides = makeSideTable(source);
   if (twins.size() != polygons.size()) {
     throw std::runtime_error("ManifoldSurfaceMesh: twins lists " + std::to_string(twins.size()) + " faces, polygons " +
                              std::to_string(polygons.size()));
@@ -212,11 +212,11 @@ ManifoldSurfaceMesh::ManifoldSurfaceMesh(const std::vector<std::vector<size_t>>&
       twinSide[s] = t;
     }
   }
-  buildFromTwinSides(polygons, nV, std::move(twinSide));
+  buildFromTwinSides(source, nV, std::move(twinSide));
 }
 
-void ManifoldSurfaceMesh::buildFromTwinSides(const std::vector<std::vector<size_t>>& polygons, size_t nV,
-                                             std::vector<size_t> twinSide) {
+template <typename Polygons>
+void ManifoldSurfaceMesh::buildFromTwinSides(const Polygons& polygons, size_t nV, std::vector<size_t> twinSide) {
   const size_t nF = polygons.size();
   const size_t nS = twinSide.size();
 
@@ -234,15 +234,16 @@ void ManifoldSurfaceMesh::buildFromTwinSides(const std::vector<std::vector<size_
   fillFresh(heFaceArr, nH, INVALID_IND);
   fHalfedgeArr.resize(nF);
   for (size_t f = 0, s = 0; f < nF; f++) {
-    const auto& poly = polygons[f];
+    const size_t degree = polygons.degree(f);
+    const auto* poly = polygons.corners(f);
     fHalfedgeArr[f] = sideHalfedge[s];
-    for (size_t i = 0; i < poly.size(); i++) {
+    for (size_t i = 0; i < degree; i++) {
       size_t h = sideHalfedge[s + i];
       heVertexArr[h] = poly[i];
-      heNextArr[h] = sideHalfedge[s + (i + 1) % poly.size()];
+      heNextArr[h] = sideHalfedge[s + (i + 1) % degree];
       heFaceArr[h] = f;
     }
-    s += poly.size();
+    s += degree;
   }
 
   // Exterior halfedges: each runs opposite to its interior twin; its next() is the exterior
@@ -327,6 +328,17 @@ void ManifoldSurfaceMesh::buildFromTwinSides(const std::vector<std::vector<size_
   nFacesFillCount = nF;
   nBoundaryLoopsCount = nBL;
   nBoundaryLoopsFillCount = nBL;
+}
+
+ManifoldSurfaceMesh::ManifoldSurfaceMesh(const std::vector<std::vector<size_t>>& polygons) : SurfaceMesh(true) {
+  const detail::NestedPolygons source{polygons};
+  const size_t nV = detail::validatePolygons(source);
+  buildFromTwinSides(source, nV, glueReverseSides(source, nV));
+}
+
+ManifoldSurfaceMesh::ManifoldSurfaceMesh(const FlatPolygons& polygons) : SurfaceMesh(true) {
+  const size_t nV = detail::validatePolygons(polygons);
+  buildFromTwinSides(polygons, nV, glueReverseSides(polygons, nV));
 }
 
 std::unique_ptr<ManifoldSurfaceMesh> ManifoldSurfaceMesh::copy() const {

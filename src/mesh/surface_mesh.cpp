@@ -6,6 +6,7 @@
 #include "geometry/kernels/vertex_boundary_flags.h"
 #include "mesh/fresh_arrays.h"
 #include "mesh/index_grouping.h"
+#include "mesh/polygon_source.h"
 
 #include <algorithm>
 #include <iostream>
@@ -33,66 +34,6 @@ struct DisjointSets {
 
 } // namespace
 
-size_t SurfaceMesh::validatePolygons(const std::vector<std::vector<size_t>>& polygons) {
-  size_t nCornersTotal = 0;
-  size_t maxIndex = 0;
-  for (size_t f = 0; f < polygons.size(); f++) {
-    const std::vector<size_t>& poly = polygons[f];
-    if (poly.size() < 3) {
-      throw std::runtime_error("face " + std::to_string(f) + " has " + std::to_string(poly.size()) +
-                               " vertices; a face needs at least 3");
-    }
-    nCornersTotal += poly.size();
-    for (size_t v : poly) maxIndex = std::max(maxIndex, v);
-    // A repeated vertex: small faces compare pairwise, large ones sort a copy.
-    bool repeated = false;
-    size_t repeatedVertex = 0;
-    if (poly.size() <= 16) {
-      for (size_t i = 0; i < poly.size() && !repeated; i++) {
-        for (size_t j = i + 1; j < poly.size(); j++) {
-          if (poly[i] == poly[j]) {
-            repeated = true;
-            repeatedVertex = poly[i];
-            break;
-          }
-        }
-      }
-    } else {
-      std::vector<size_t> sorted(poly);
-      std::sort(sorted.begin(), sorted.end());
-      auto it = std::adjacent_find(sorted.begin(), sorted.end());
-      if (it != sorted.end()) {
-        repeated = true;
-        repeatedVertex = *it;
-      }
-    }
-    if (repeated) {
-      throw std::runtime_error("face " + std::to_string(f) + " repeats vertex " + std::to_string(repeatedVertex) +
-                               " (a degenerate face; SimplePolygonMesh::stripFacesWithDuplicateVertices removes such faces)");
-    }
-  }
-  if (polygons.empty()) return 0;
-  // Every vertex must be referenced, so no valid index exceeds the corner count; checking this
-  // first keeps a huge index from allocating a huge vertex array.
-  if (maxIndex >= nCornersTotal) {
-    throw std::runtime_error("vertex index " + std::to_string(maxIndex) +
-                             " is out of range: the faces reference at most " + std::to_string(nCornersTotal) +
-                             " distinct vertices, so some vertex below it is unreferenced");
-  }
-  size_t nV = maxIndex + 1;
-  std::vector<char> used(nV, 0);
-  for (const std::vector<size_t>& poly : polygons) {
-    for (size_t v : poly) used[v] = 1;
-  }
-  for (size_t v = 0; v < nV; v++) {
-    if (!used[v]) {
-      throw std::runtime_error("vertex " + std::to_string(v) +
-                               " is not referenced by any face (SimplePolygonMesh::stripUnusedVertices removes such vertices)");
-    }
-  }
-  return nV;
-}
-
 SurfaceMesh::SurfaceMesh(bool useImplicitTwin) : useImplicitTwinFlag(useImplicitTwin) {}
 
 SurfaceMesh::SurfaceMesh(const std::vector<std::vector<size_t>>& polygons,
@@ -103,27 +44,29 @@ SurfaceMesh::SurfaceMesh(const std::vector<std::vector<size_t>>& polygons,
   }
 }
 
-SurfaceMesh::SurfaceMesh(const std::vector<std::vector<size_t>>& polygons) : useImplicitTwinFlag(false) {
-  const size_t nV = validatePolygons(polygons);
+template <typename Polygons>
+void SurfaceMesh::buildGeneral(const Polygons& polygons) {
+  const size_t nV = detail::validatePolygons(polygons);
   const size_t nF = polygons.size();
 
   // Halfedges face by face, side by side: the halfedge of side s of face f is offset(f) + s.
   size_t nH = 0;
-  for (const auto& poly : polygons) nH += poly.size();
+  for (size_t f = 0; f < nF; f++) nH += polygons.degree(f);
   fillFresh(heNextArr, nH);
   fillFresh(heVertexArr, nH);
   fillFresh(heFaceArr, nH);
   fHalfedgeArr.resize(nF);
   size_t h = 0;
   for (size_t f = 0; f < nF; f++) {
-    const auto& poly = polygons[f];
+    const size_t degree = polygons.degree(f);
+    const auto* poly = polygons.corners(f);
     fHalfedgeArr[f] = h;
-    for (size_t s = 0; s < poly.size(); s++) {
+    for (size_t s = 0; s < degree; s++) {
       heVertexArr[h + s] = poly[s];
       heFaceArr[h + s] = f;
-      heNextArr[h + s] = h + (s + 1) % poly.size();
+      heNextArr[h + s] = h + (s + 1) % degree;
     }
-    h += poly.size();
+    h += degree;
   }
   auto tipOf = [&](size_t he) { return heVertexArr[heNextArr[he]]; };
 
@@ -203,6 +146,12 @@ SurfaceMesh::SurfaceMesh(const std::vector<std::vector<size_t>>& polygons) : use
   nFacesCount = nF;
   nFacesFillCount = nF;
 }
+
+SurfaceMesh::SurfaceMesh(const std::vector<std::vector<size_t>>& polygons) : useImplicitTwinFlag(false) {
+  buildGeneral(detail::NestedPolygons{polygons});
+}
+
+SurfaceMesh::SurfaceMesh(const FlatPolygons& polygons) : useImplicitTwinFlag(false) { buildGeneral(polygons); }
 
 SurfaceMesh::~SurfaceMesh() {
   // Detach every container still pointing at this mesh (callbacks erase nothing while we iterate).

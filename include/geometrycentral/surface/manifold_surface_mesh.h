@@ -26,6 +26,8 @@ public:
                       const std::vector<std::vector<std::tuple<size_t, size_t>>>& twins);
   template <typename T>
   ManifoldSurfaceMesh(const Eigen::MatrixBase<T>& faces) : ManifoldSurfaceMesh(polygonsFromMatrix(faces)) {}
+  // Internal: the readers' flat polygons (src/mesh/polygon_source.h), same checks and result.
+  explicit ManifoldSurfaceMesh(const FlatPolygons& polygons);
 
   bool hasBoundary() override { return nBoundaryLoops() > 0; }
 
@@ -35,8 +37,8 @@ public:
 private:
   // twinSide[s]: the side glued to side s (sides numbered face by face), or INVALID_IND. Taken by
   // value and reused as scratch, so construction holds one side-sized array less at its peak.
-  void buildFromTwinSides(const std::vector<std::vector<size_t>>& polygons, size_t nVertices,
-                          std::vector<size_t> twinSide);
+  template <typename Polygons>
+  void buildFromTwinSides(const Polygons& polygons, size_t nVertices, std::vector<size_t> twinSide);
 };
 
 } // namespace surface

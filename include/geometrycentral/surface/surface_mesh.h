@@ -34,6 +34,8 @@
 namespace geometrycentral {
 namespace surface {
 
+struct FlatPolygons; // internal: src/mesh/polygon_source.h
+
 class SurfaceMesh {
 public:
   // Builds the mesh from polygons listed counter-clockwise. Throws std::runtime_error naming the
@@ -46,6 +48,8 @@ public:
   // F×D integer matrix, one face per row (negative entries are rejected).
   template <typename T>
   SurfaceMesh(const Eigen::MatrixBase<T>& faces);
+  // Internal: the readers' flat polygons (src/mesh/polygon_source.h), same checks and result.
+  explicit SurfaceMesh(const FlatPolygons& polygons);
 
   virtual ~SurfaceMesh();
   SurfaceMesh(const SurfaceMesh&) = delete;
@@ -163,9 +167,10 @@ public:
 protected:
   SurfaceMesh(bool useImplicitTwin); // empty mesh, filled by a subclass or copy()
 
-  // Shared by both mesh kinds: checks the polygon list and returns the vertex count.
-  static size_t validatePolygons(const std::vector<std::vector<size_t>>& polygons);
   void copyArraysTo(SurfaceMesh& target) const;
+  // The one general-mesh construction, for each polygon source of src/mesh/polygon_source.h.
+  template <typename Polygons>
+  void buildGeneral(const Polygons& polygons);
   bool vertexFacesFormOneFan(size_t v) const; // G: edge-connected fan through v's edges
 
   // Halfedge arrays.
