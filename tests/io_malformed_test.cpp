@@ -1,9 +1,13 @@
 // The malformed-input corpus: every broken file must raise std::runtime_error naming the file,
 // the line (text) or byte offset (binary), and the problem.
 
+#include "geometrycentral/surface/meshio.h"
+
 #include "io_test_helpers.h"
 
 using namespace meshq_io_test;
+using geometrycentral::surface::readManifoldSurfaceMesh;
+using geometrycentral::surface::readSurfaceMesh;
 
 namespace {
 
@@ -175,6 +179,28 @@ TEST(IoMalformed, CorpusErrorsNameFileLocationAndProblem) {
     EXPECT_EQ(message.rfind("bad-input." + bad.type, 0), 0u) << message;
     if (!bad.where.empty()) EXPECT_NE(message.find(", " + bad.where + ":"), std::string::npos) << message;
     EXPECT_NE(message.find(bad.what), std::string::npos) << message;
+  }
+}
+
+// readSurfaceMesh and readManifoldSurfaceMesh parse through the flat soup: the same messages.
+TEST(IoMalformed, ReadFunctionsReportTheReaderErrors) {
+  TempDir dir;
+  for (const BadInput& bad : corpus()) {
+    SCOPED_TRACE(bad.label);
+    std::string path = dir.write("bad-input." + bad.type, bad.content);
+    std::string expected = parseError(bad.content, bad.type, path);
+    for (bool manifold : {false, true}) {
+      try {
+        if (manifold) {
+          readManifoldSurfaceMesh(path);
+        } else {
+          readSurfaceMesh(path);
+        }
+        ADD_FAILURE() << "no error";
+      } catch (const std::runtime_error& e) {
+        EXPECT_EQ(std::string(e.what()), expected);
+      }
+    }
   }
 }
 

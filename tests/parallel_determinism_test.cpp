@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <complex>
 #include <cstdio>
 #include <cstring>
@@ -250,5 +251,37 @@ TEST(ParallelDeterminism, Readers) {
     }
     EXPECT_TRUE(result[0] == result[1]) << type << " reader differs between 1 and 2 threads";
     std::remove(path.c_str());
+  }
+}
+
+// Construction errors on meshes large enough for the parallel checks: the first problem in input
+// order is reported, whatever the thread count.
+TEST(ParallelDeterminism, ConstructionErrors) {
+  DefaultThreadsAfterTest restore;
+  const std::vector<std::vector<size_t>> sphere = meshq_test::icosphere(6).polygons; // 40,962 V
+  std::vector<std::vector<size_t>> repeated = sphere, flipped = sphere, pinched = sphere;
+  repeated.push_back(sphere[30000]);                                // 3 faces on each of its edges
+  std::reverse(flipped[30000].begin(), flipped[30000].end());       // one face against the rest
+  const size_t n = 40962;
+  for (const std::vector<size_t>& face : sphere) {                  // a second sphere, touching at vertex 0
+    std::vector<size_t> shifted;
+    for (size_t v : face) shifted.push_back(v == 0 ? 0 : v + n - 1);
+    pinched.push_back(shifted);
+  }
+  const std::pair<const std::vector<std::vector<size_t>>*, const char*> cases[] = {
+      {&repeated, "non-manifold edge"}, {&flipped, "inconsistent face orientation"}, {&pinched, "non-manifold vertex 0 "}};
+  for (const auto& [polygons, problem] : cases) {
+    std::string message[2];
+    for (int threads : {1, 2}) {
+      setNumThreads(threads);
+      try {
+        ManifoldSurfaceMesh mesh(*polygons);
+        ADD_FAILURE() << problem << ": no error";
+      } catch (const std::runtime_error& e) {
+        message[threads - 1] = e.what();
+      }
+    }
+    EXPECT_NE(message[0].find(problem), std::string::npos) << message[0];
+    EXPECT_EQ(message[0], message[1]);
   }
 }

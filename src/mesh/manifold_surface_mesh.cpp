@@ -7,6 +7,7 @@
 #include "mesh/fresh_arrays.h"
 #include "mesh/index_grouping.h"
 #include "mesh/polygon_source.h"
+#include "utilities/parallel_for.h"
 
 #include <algorithm>
 #include <deque>
@@ -59,6 +60,19 @@ std::pair<size_t, size_t> sidesFromTo(const detail::IndexGroups& byTail, const S
   auto lo = std::lower_bound(first, last, b, [&](size_t s, size_t v) { return sides.tip[s] < v; });
   auto hi = std::upper_bound(lo, last, b, [&](size_t v, size_t s) { return v < sides.tip[s]; });
   return {static_cast<size_t>(lo - byTail.items.begin()), static_cast<size_t>(hi - byTail.items.begin())};
+}
+
+// Side s's edge is shared by three or more faces.
+[[noreturn]] void throwNonManifoldEdge(const SideTable& sides, const detail::IndexGroups& byTail, size_t s) {
+  size_t a = sides.tail[s], b = sides.tip[s];
+  std::vector<size_t> faces;
+  for (auto range : {sidesFromTo(byTail, sides, a, b), sidesFromTo(byTail, sides, b, a)}) {
+    for (size_t k = range.first; k < range.second; k++) faces.push_back(sides.faceOf(byTail.items[k]));
+  }
+  std::sort(faces.begin(), faces.end());
+  throw std::runtime_error("non-manifold edge between vertices " + std::to_string(std::min(a, b)) + " and " +
+                           std::to_string(std::max(a, b)) + ": it is shared by " + std::to_string(faces.size()) +
+                           " faces (" + faceList(faces) + "), a manifold edge has at most 2");
 }
 
 // Called when some directed side occurs twice but no edge has three faces: decide between faces
@@ -140,34 +154,34 @@ std::vector<size_t> glueReverseSides(const Polygons& polygons, size_t nV) {
 
   // Sides grouped by tail vertex and sorted by tip, so the reverse of a->b is a binary search in b's group.
   detail::IndexGroups byTail = detail::groupByKey(nS, nV, [&](size_t s) { return sides.tail[s]; });
+  MESHQ_PARALLEL_FOR(nV)
   for (size_t v = 0; v < nV; v++) {
     std::sort(byTail.items.begin() + byTail.begin(v), byTail.items.begin() + byTail.end(v), [&](size_t a, size_t b) {
       return sides.tip[a] != sides.tip[b] ? sides.tip[a] < sides.tip[b] : a < b;
     });
   }
 
+  // In parallel every side only notes whether it is a problem; the first problem side in side order
+  // is diagnosed afterwards, so the error does not depend on the thread count. A non-manifold edge
+  // anywhere takes precedence over an orientation problem.
   std::vector<size_t> twinSide(nS, INVALID_IND);
-  size_t orientationProblemSide = INVALID_IND;
+  size_t nonManifoldSide = INVALID_IND, orientationProblemSide = INVALID_IND;
+#pragma omp parallel for schedule(static) reduction(min : nonManifoldSide, orientationProblemSide) \
+    if (nS >= kMinParallelIterations)
   for (size_t s = 0; s < nS; s++) {
     size_t a = sides.tail[s], b = sides.tip[s];
     auto forward = sidesFromTo(byTail, sides, a, b);
     auto backward = sidesFromTo(byTail, sides, b, a);
     size_t nForward = forward.second - forward.first, nBackward = backward.second - backward.first;
     if (nForward + nBackward > 2) {
-      std::vector<size_t> faces;
-      for (size_t k = forward.first; k < forward.second; k++) faces.push_back(sides.faceOf(byTail.items[k]));
-      for (size_t k = backward.first; k < backward.second; k++) faces.push_back(sides.faceOf(byTail.items[k]));
-      std::sort(faces.begin(), faces.end());
-      throw std::runtime_error("non-manifold edge between vertices " + std::to_string(std::min(a, b)) + " and " +
-                               std::to_string(std::max(a, b)) + ": it is shared by " + std::to_string(faces.size()) +
-                               " faces (" + faceList(faces) + "), a manifold edge has at most 2");
-    }
-    if (nForward > 1) {
-      if (orientationProblemSide == INVALID_IND) orientationProblemSide = s;
+      nonManifoldSide = std::min(nonManifoldSide, s);
+    } else if (nForward > 1) {
+      orientationProblemSide = std::min(orientationProblemSide, s);
     } else if (nBackward == 1) {
       twinSide[s] = byTail.items[backward.first];
     }
   }
+  if (nonManifoldSide != INVALID_IND) throwNonManifoldEdge(sides, byTail, nonManifoldSide);
   if (orientationProblemSide != INVALID_IND) {
     throwOrientationProblem(sides, byTail, polygons.size(), orientationProblemSide);
   }
@@ -307,16 +321,20 @@ void ManifoldSurfaceMesh::buildFromTwinSides(const Polygons& polygons, size_t nV
   }
 
   // One fan per vertex: the twin().next() walk from v.halfedge() must meet every outgoing halfedge.
+  // The first failing vertex is reported, whatever the thread count.
+  size_t severalFans = INVALID_IND;
+#pragma omp parallel for schedule(static) reduction(min : severalFans) if (nV >= kMinParallelIterations)
   for (size_t v = 0; v < nV; v++) {
     size_t start = vHalfedgeArr[v], h = start, count = 0;
     do {
       count++;
       h = heNextArr[h ^ 1];
     } while (h != start && count <= nOutgoing[v]);
-    if (count != nOutgoing[v]) {
-      throw std::runtime_error("non-manifold vertex " + std::to_string(v) +
-                               " (an hourglass / bowtie): its faces form more than one fan");
-    }
+    if (count != nOutgoing[v]) severalFans = std::min(severalFans, v);
+  }
+  if (severalFans != INVALID_IND) {
+    throw std::runtime_error("non-manifold vertex " + std::to_string(severalFans) +
+                             " (an hourglass / bowtie): its faces form more than one fan");
   }
 
   nHalfedgesCount = nH;
