@@ -6,6 +6,8 @@
 
 #include "mesh/fresh_arrays.h"
 #include "mesh/index_grouping.h"
+#include "mesh/polygon_source.h"
+#include "utilities/parallel_for.h"
 
 #include <algorithm>
 #include <deque>
@@ -26,19 +28,21 @@ struct SideTable {
   }
 };
 
-SideTable makeSideTable(const std::vector<std::vector<size_t>>& polygons) {
+template <typename Polygons>
+SideTable makeSideTable(const Polygons& polygons) {
   SideTable t;
   t.faceOffset.resize(polygons.size() + 1, 0);
-  for (size_t f = 0; f < polygons.size(); f++) t.faceOffset[f + 1] = t.faceOffset[f] + polygons[f].size();
+  for (size_t f = 0; f < polygons.size(); f++) t.faceOffset[f + 1] = t.faceOffset[f] + polygons.degree(f);
   size_t nS = t.faceOffset.back();
   t.tail.resize(nS);
   t.tip.resize(nS);
   for (size_t f = 0; f < polygons.size(); f++) {
-    const auto& poly = polygons[f];
-    for (size_t i = 0; i < poly.size(); i++) {
+    const size_t degree = polygons.degree(f);
+    const auto* poly = polygons.corners(f);
+    for (size_t i = 0; i < degree; i++) {
       size_t s = t.faceOffset[f] + i;
       t.tail[s] = poly[i];
-      t.tip[s] = poly[(i + 1) % poly.size()];
+      t.tip[s] = poly[(i + 1) % degree];
     }
   }
   return t;
@@ -56,6 +60,19 @@ std::pair<size_t, size_t> sidesFromTo(const detail::IndexGroups& byTail, const S
   auto lo = std::lower_bound(first, last, b, [&](size_t s, size_t v) { return sides.tip[s] < v; });
   auto hi = std::upper_bound(lo, last, b, [&](size_t v, size_t s) { return v < sides.tip[s]; });
   return {static_cast<size_t>(lo - byTail.items.begin()), static_cast<size_t>(hi - byTail.items.begin())};
+}
+
+// Side s's edge is shared by three or more faces.
+[[noreturn]] void throwNonManifoldEdge(const SideTable& sides, const detail::IndexGroups& byTail, size_t s) {
+  size_t a = sides.tail[s], b = sides.tip[s];
+  std::vector<size_t> faces;
+  for (auto range : {sidesFromTo(byTail, sides, a, b), sidesFromTo(byTail, sides, b, a)}) {
+    for (size_t k = range.first; k < range.second; k++) faces.push_back(sides.faceOf(byTail.items[k]));
+  }
+  std::sort(faces.begin(), faces.end());
+  throw std::runtime_error("non-manifold edge between vertices " + std::to_string(std::min(a, b)) + " and " +
+                           std::to_string(std::max(a, b)) + ": it is shared by " + std::to_string(faces.size()) +
+                           " faces (" + faceList(faces) + "), a manifold edge has at most 2");
 }
 
 // Called when some directed side occurs twice but no edge has three faces: decide between faces
@@ -130,40 +147,41 @@ namespace {
 // twinSide of every side: its reverse side, INVALID_IND on the boundary; throws on a non-manifold
 // edge or inconsistent orientation. The side tables live only here, so they are freed before the
 // mesh arrays are built.
-std::vector<size_t> glueReverseSides(const std::vector<std::vector<size_t>>& polygons, size_t nV) {
+template <typename Polygons>
+std::vector<size_t> glueReverseSides(const Polygons& polygons, size_t nV) {
   SideTable sides = makeSideTable(polygons);
   const size_t nS = sides.tail.size();
 
   // Sides grouped by tail vertex and sorted by tip, so the reverse of a->b is a binary search in b's group.
   detail::IndexGroups byTail = detail::groupByKey(nS, nV, [&](size_t s) { return sides.tail[s]; });
+  MESHQ_PARALLEL_FOR(nV)
   for (size_t v = 0; v < nV; v++) {
     std::sort(byTail.items.begin() + byTail.begin(v), byTail.items.begin() + byTail.end(v), [&](size_t a, size_t b) {
       return sides.tip[a] != sides.tip[b] ? sides.tip[a] < sides.tip[b] : a < b;
     });
   }
 
+  // In parallel every side only notes whether it is a problem; the first problem side in side order
+  // is diagnosed afterwards, so the error does not depend on the thread count. A non-manifold edge
+  // anywhere takes precedence over an orientation problem.
   std::vector<size_t> twinSide(nS, INVALID_IND);
-  size_t orientationProblemSide = INVALID_IND;
+  size_t nonManifoldSide = INVALID_IND, orientationProblemSide = INVALID_IND;
+#pragma omp parallel for schedule(static) reduction(min : nonManifoldSide, orientationProblemSide) \
+    if (nS >= kMinParallelIterations)
   for (size_t s = 0; s < nS; s++) {
     size_t a = sides.tail[s], b = sides.tip[s];
     auto forward = sidesFromTo(byTail, sides, a, b);
     auto backward = sidesFromTo(byTail, sides, b, a);
     size_t nForward = forward.second - forward.first, nBackward = backward.second - backward.first;
     if (nForward + nBackward > 2) {
-      std::vector<size_t> faces;
-      for (size_t k = forward.first; k < forward.second; k++) faces.push_back(sides.faceOf(byTail.items[k]));
-      for (size_t k = backward.first; k < backward.second; k++) faces.push_back(sides.faceOf(byTail.items[k]));
-      std::sort(faces.begin(), faces.end());
-      throw std::runtime_error("non-manifold edge between vertices " + std::to_string(std::min(a, b)) + " and " +
-                               std::to_string(std::max(a, b)) + ": it is shared by " + std::to_string(faces.size()) +
-                               " faces (" + faceList(faces) + "), a manifold edge has at most 2");
-    }
-    if (nForward > 1) {
-      if (orientationProblemSide == INVALID_IND) orientationProblemSide = s;
+      nonManifoldSide = std::min(nonManifoldSide, s);
+    } else if (nForward > 1) {
+      orientationProblemSide = std::min(orientationProblemSide, s);
     } else if (nBackward == 1) {
       twinSide[s] = byTail.items[backward.first];
     }
   }
+  if (nonManifoldSide != INVALID_IND) throwNonManifoldEdge(sides, byTail, nonManifoldSide);
   if (orientationProblemSide != INVALID_IND) {
     throwOrientationProblem(sides, byTail, polygons.size(), orientationProblemSide);
   }
@@ -172,16 +190,12 @@ std::vector<size_t> glueReverseSides(const std::vector<std::vector<size_t>>& pol
 
 } // namespace
 
-ManifoldSurfaceMesh::ManifoldSurfaceMesh(const std::vector<std::vector<size_t>>& polygons) : SurfaceMesh(true) {
-  const size_t nV = validatePolygons(polygons);
-  buildFromTwinSides(polygons, nV, glueReverseSides(polygons, nV));
-}
-
 ManifoldSurfaceMesh::ManifoldSurfaceMesh(const std::vector<std::vector<size_t>>& polygons,
                                          const std::vector<std::vector<std::tuple<size_t, size_t>>>& twins)
     : SurfaceMesh(true) {
-  const size_t nV = validatePolygons(polygons);
-  SideTable sides = makeSideTable(polygons);
+  const detail::NestedPolygons source{polygons};
+  const size_t nV = detail::validatePolygons(source);
+  SideTable sides = makeSideTable(source);
   if (twins.size() != polygons.size()) {
     throw std::runtime_error("ManifoldSurfaceMesh: twins lists " + std::to_string(twins.size()) + " faces, polygons " +
                              std::to_string(polygons.size()));
@@ -212,11 +226,11 @@ ManifoldSurfaceMesh::ManifoldSurfaceMesh(const std::vector<std::vector<size_t>>&
       twinSide[s] = t;
     }
   }
-  buildFromTwinSides(polygons, nV, std::move(twinSide));
+  buildFromTwinSides(source, nV, std::move(twinSide));
 }
 
-void ManifoldSurfaceMesh::buildFromTwinSides(const std::vector<std::vector<size_t>>& polygons, size_t nV,
-                                             std::vector<size_t> twinSide) {
+template <typename Polygons>
+void ManifoldSurfaceMesh::buildFromTwinSides(const Polygons& polygons, size_t nV, std::vector<size_t> twinSide) {
   const size_t nF = polygons.size();
   const size_t nS = twinSide.size();
 
@@ -234,15 +248,16 @@ void ManifoldSurfaceMesh::buildFromTwinSides(const std::vector<std::vector<size_
   fillFresh(heFaceArr, nH, INVALID_IND);
   fHalfedgeArr.resize(nF);
   for (size_t f = 0, s = 0; f < nF; f++) {
-    const auto& poly = polygons[f];
+    const size_t degree = polygons.degree(f);
+    const auto* poly = polygons.corners(f);
     fHalfedgeArr[f] = sideHalfedge[s];
-    for (size_t i = 0; i < poly.size(); i++) {
+    for (size_t i = 0; i < degree; i++) {
       size_t h = sideHalfedge[s + i];
       heVertexArr[h] = poly[i];
-      heNextArr[h] = sideHalfedge[s + (i + 1) % poly.size()];
+      heNextArr[h] = sideHalfedge[s + (i + 1) % degree];
       heFaceArr[h] = f;
     }
-    s += poly.size();
+    s += degree;
   }
 
   // Exterior halfedges: each runs opposite to its interior twin; its next() is the exterior
@@ -306,16 +321,20 @@ void ManifoldSurfaceMesh::buildFromTwinSides(const std::vector<std::vector<size_
   }
 
   // One fan per vertex: the twin().next() walk from v.halfedge() must meet every outgoing halfedge.
+  // The first failing vertex is reported, whatever the thread count.
+  size_t severalFans = INVALID_IND;
+#pragma omp parallel for schedule(static) reduction(min : severalFans) if (nV >= kMinParallelIterations)
   for (size_t v = 0; v < nV; v++) {
     size_t start = vHalfedgeArr[v], h = start, count = 0;
     do {
       count++;
       h = heNextArr[h ^ 1];
     } while (h != start && count <= nOutgoing[v]);
-    if (count != nOutgoing[v]) {
-      throw std::runtime_error("non-manifold vertex " + std::to_string(v) +
-                               " (an hourglass / bowtie): its faces form more than one fan");
-    }
+    if (count != nOutgoing[v]) severalFans = std::min(severalFans, v);
+  }
+  if (severalFans != INVALID_IND) {
+    throw std::runtime_error("non-manifold vertex " + std::to_string(severalFans) +
+                             " (an hourglass / bowtie): its faces form more than one fan");
   }
 
   nHalfedgesCount = nH;
@@ -327,6 +346,17 @@ void ManifoldSurfaceMesh::buildFromTwinSides(const std::vector<std::vector<size_
   nFacesFillCount = nF;
   nBoundaryLoopsCount = nBL;
   nBoundaryLoopsFillCount = nBL;
+}
+
+ManifoldSurfaceMesh::ManifoldSurfaceMesh(const std::vector<std::vector<size_t>>& polygons) : SurfaceMesh(true) {
+  const detail::NestedPolygons source{polygons};
+  const size_t nV = detail::validatePolygons(source);
+  buildFromTwinSides(source, nV, glueReverseSides(source, nV));
+}
+
+ManifoldSurfaceMesh::ManifoldSurfaceMesh(const FlatPolygons& polygons) : SurfaceMesh(true) {
+  const size_t nV = detail::validatePolygons(polygons);
+  buildFromTwinSides(polygons, nV, glueReverseSides(polygons, nV));
 }
 
 std::unique_ptr<ManifoldSurfaceMesh> ManifoldSurfaceMesh::copy() const {
