@@ -7,12 +7,17 @@
 
 #include "mesh/mesh_view.h"
 #include "operators/diagonal_matrices.h"
+#include "operators/polygon_corners.h"
 #include "operators/polygon_dec.h"
 #include "operators/polygon_degoes.h"
 #include "operators/polygon_virtual_refinement.h"
 
 namespace geometrycentral {
 namespace surface {
+
+void EmbeddedGeometryInterface::computePolygonCorners() {
+  polygonCorners = std::make_shared<const PolygonCorners>(MeshView(mesh));
+}
 
 // ---- Bunge et al. (virtual refinement).
 
@@ -23,46 +28,52 @@ void EmbeddedGeometryInterface::computeVirtualRefinementAreaWeights() {
 }
 
 void EmbeddedGeometryInterface::computeSimplePolygonLaplacian() {
+  polygonCornersQ.ensureHave();
   virtualRefinementAreaWeightsQ.ensureHave();
-  assembleVirtualRefinementLaplacian(PolygonCorners(MeshView(mesh)), vertexPositions.raw().data(),
+  assembleVirtualRefinementLaplacian(*polygonCorners, vertexPositions.raw().data(),
                                      virtualRefinementAreaWeights.raw().data(), simplePolygonLaplacian);
 }
 
 void EmbeddedGeometryInterface::computeSimplePolygonVertexGalerkinMassMatrix() {
+  polygonCornersQ.ensureHave();
   virtualRefinementAreaWeightsQ.ensureHave();
-  assembleVirtualRefinementGalerkinMass(PolygonCorners(MeshView(mesh)), vertexPositions.raw().data(),
+  assembleVirtualRefinementGalerkinMass(*polygonCorners, vertexPositions.raw().data(),
                                         virtualRefinementAreaWeights.raw().data(), simplePolygonVertexGalerkinMassMatrix);
 }
 
 void EmbeddedGeometryInterface::computeSimplePolygonVertexLumpedMassMatrix() {
+  polygonCornersQ.ensureHave();
   virtualRefinementAreaWeightsQ.ensureHave();
-  assembleVirtualRefinementLumpedMass(PolygonCorners(MeshView(mesh)), vertexPositions.raw().data(),
+  assembleVirtualRefinementLumpedMass(*polygonCorners, vertexPositions.raw().data(),
                                       virtualRefinementAreaWeights.raw().data(), simplePolygonVertexLumpedMassMatrix);
 }
 
 // ---- de Goes et al.
 
 void EmbeddedGeometryInterface::computePolygonLaplacian() {
+  polygonCornersQ.ensureHave();
   vertexPositionsQ.ensureHave();
   faceNormalsQ.ensureHave();
   faceAreasQ.ensureHave();
-  assemblePolygonLaplacian(PolygonCorners(MeshView(mesh)), vertexPositions.raw().data(), faceNormals.raw().data(),
+  assemblePolygonLaplacian(*polygonCorners, vertexPositions.raw().data(), faceNormals.raw().data(),
                            faceAreas.raw().data(), polygonLambda, polygonLaplacian);
 }
 
 void EmbeddedGeometryInterface::computePolygonGradientMatrix() {
+  polygonCornersQ.ensureHave();
   vertexPositionsQ.ensureHave();
   faceNormalsQ.ensureHave();
   faceAreasQ.ensureHave();
-  assemblePolygonGradient(PolygonCorners(MeshView(mesh)), vertexPositions.raw().data(), faceNormals.raw().data(),
+  assemblePolygonGradient(*polygonCorners, vertexPositions.raw().data(), faceNormals.raw().data(),
                           faceAreas.raw().data(), polygonGradientMatrix);
 }
 
 void EmbeddedGeometryInterface::computePolygonDivergenceMatrix() {
+  polygonCornersQ.ensureHave();
   vertexPositionsQ.ensureHave();
   faceNormalsQ.ensureHave();
   faceAreasQ.ensureHave();
-  assemblePolygonDivergence(PolygonCorners(MeshView(mesh)), vertexPositions.raw().data(), faceNormals.raw().data(),
+  assemblePolygonDivergence(*polygonCorners, vertexPositions.raw().data(), faceNormals.raw().data(),
                             faceAreas.raw().data(), polygonDivergenceMatrix);
 }
 
@@ -83,22 +94,25 @@ void EmbeddedGeometryInterface::computePolygonVertexNormals() {
 // Works on every face degree and on general meshes (the reference throws on non-triangular
 // manifold meshes, for want of a polygon face frame, which the result does not depend on).
 void EmbeddedGeometryInterface::computePolygonVertexConnectionLaplacian() {
+  polygonCornersQ.ensureHave();
   vertexPositionsQ.ensureHave();
   faceNormalsQ.ensureHave();
   faceAreasQ.ensureHave();
   polygonVertexNormalsQ.ensureHave();
   vertexTangentBasisQ.ensureHave();
-  assemblePolygonConnectionLaplacian(PolygonCorners(MeshView(mesh)), vertexPositions.raw().data(), faceNormals.raw().data(),
+  assemblePolygonConnectionLaplacian(*polygonCorners, vertexPositions.raw().data(), faceNormals.raw().data(),
                                      faceAreas.raw().data(), polygonLambda, polygonVertexNormals.raw().data(),
                                      vertexTangentBasis.raw().data(), polygonVertexConnectionLaplacian);
 }
 
 void EmbeddedGeometryInterface::computePolygonDECOperators() {
+  polygonCornersQ.ensureHave();
   vertexPositionsQ.ensureHave();
   faceNormalsQ.ensureHave();
   faceAreasQ.ensureHave();
+  polygonCornersQ.ensureHave();
   const MeshView m(mesh);
-  const PolygonCorners corners(m);
+  const PolygonCorners& corners = *polygonCorners;
 
   assemblePolygonD0(corners, polygonD0);
   assemblePolygonD1(m, polygonD1);

@@ -9,9 +9,12 @@
 #include "geometrycentral/utilities/vector3.h"
 
 #include <array>
+#include <memory>
 
 namespace geometrycentral {
 namespace surface {
+
+struct PolygonCorners; // src/operators/polygon_corners.h
 
 class EmbeddedGeometryInterface : public ExtrinsicGeometryInterface {
 protected:
@@ -87,6 +90,11 @@ protected:
   const double polygonLambda = 1.0;
 
   // ---- Helpers of the polygon operators, cached like quantities (purged when unrequired).
+  // The corner table every polygon operator is assembled through (connectivity only; internal type).
+  std::shared_ptr<const PolygonCorners> polygonCorners;
+  DependentQuantityD<std::shared_ptr<const PolygonCorners>> polygonCornersQ{
+      &polygonCorners, [this]() { computePolygonCorners(); }, quantities, cacheMutex};
+  virtual void computePolygonCorners();
   // Bunge et al.'s virtual vertex of each face as affine weights of its corners: the weight of
   // h.vertex() in h.face() is stored at h (interior halfedges; see simplePolygonVirtualVertex).
   HalfedgeData<double> virtualRefinementAreaWeights;

@@ -11,6 +11,7 @@
 
 #include <atomic>
 #include <functional>
+#include <memory>
 #include <mutex>
 #include <stdexcept>
 #include <string>
@@ -79,6 +80,10 @@ void clearQuantityBuffer(Eigen::SparseMatrix<T>& matrix) {
   matrix = Eigen::SparseMatrix<T>();
 }
 inline void clearQuantityBuffer(double&) {}
+template <typename T>
+void clearQuantityBuffer(std::shared_ptr<T>& pointer) {
+  pointer.reset();
+}
 
 // A node that owns the clearing of one buffer of type D.
 template <typename D>
