@@ -10,6 +10,7 @@
 #include <fstream>
 
 using namespace meshq_io_test;
+using meshq_test::errorOf;
 using namespace geometrycentral::surface;
 
 namespace {
@@ -24,16 +25,6 @@ std::vector<Vector3> positions(SurfaceMesh& mesh, VertexPositionGeometry& geomet
   std::vector<Vector3> out;
   for (Vertex v : mesh.vertices()) out.push_back(geometry.inputVertexPositions[v]);
   return out;
-}
-
-template <typename F>
-std::string errorOf(F f) {
-  try {
-    f();
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "";
 }
 
 // Mixed degrees, an unreferenced vertex (4) and, in STL, shared corners that merging rejoins.

@@ -10,17 +10,6 @@ using namespace meshq_test;
 
 namespace {
 
-// The message of the std::runtime_error thrown by f, or "" when nothing is thrown.
-template <typename F>
-std::string errorOf(F f) {
-  try {
-    f();
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "";
-}
-
 using Polygons = std::vector<std::vector<size_t>>;
 
 } // namespace

@@ -25,16 +25,6 @@ ComplexSparse connectionLaplacianOfIcosahedron() {
 
 RealSparse sparseFromDense(const Eigen::MatrixXd& m) { return m.sparseView(); }
 
-template <typename E>
-std::string messageOf(E thrower) {
-  try {
-    thrower();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "";
-}
-
 } // namespace
 
 TEST(OperatorsLinearAlgebra, IdentityAndDiagonalShift) {
@@ -119,17 +109,17 @@ TEST(OperatorsLinearAlgebra, SanityChecksNameTheOffendingEntry) {
   EXPECT_THROW(checkSymmetric(geometry->vertexConnectionLaplacian), std::logic_error); // rotations are complex
 
   L.coeffRef(3, 0) += 1e-3;
-  EXPECT_NE(messageOf([&] { checkSymmetric(L); }).find("[3,0]"), std::string::npos);
+  EXPECT_NE(errorOf([&] { checkSymmetric(L); }).find("[3,0]"), std::string::npos);
   EXPECT_NO_THROW(checkSymmetric(L, 1e-2)); // an absolute tolerance
   L.coeffRef(2, 2) = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_NE(messageOf([&] { checkFinite(L); }).find("[2,2]"), std::string::npos);
+  EXPECT_NE(errorOf([&] { checkFinite(L); }).find("[2,2]"), std::string::npos);
   Eigen::VectorXd v = Eigen::VectorXd::Ones(4);
   EXPECT_NO_THROW(checkFinite(v));
   v[3] = std::numeric_limits<double>::infinity();
   EXPECT_THROW(checkFinite(v), std::logic_error);
   Eigen::RowVectorXcd row = Eigen::RowVectorXcd::Ones(3);
   row[2] = Complex(0., std::numeric_limits<double>::quiet_NaN());
-  EXPECT_NE(messageOf([&] { checkFinite(row); }).find("[0,2]"), std::string::npos);
+  EXPECT_NE(errorOf([&] { checkFinite(row); }).find("[0,2]"), std::string::npos);
 }
 
 TEST(OperatorsLinearAlgebra, BlockDecompositionSplitsAndReassembles) {
@@ -188,7 +178,7 @@ TEST(OperatorsLinearAlgebra, SparseAndDenseTextRoundTripsAreExact) {
   EXPECT_EQ(inferred.cols(), 3);
   EXPECT_EQ(inferred.coeff(1, 2), 1.5);
   std::stringstream broken("# sparse 2 2\n1 1 3\n2 x 4\n");
-  EXPECT_NE(messageOf([&] { loadSparseMatrix<double>(broken); }).find("line 3"), std::string::npos);
+  EXPECT_NE(errorOf([&] { loadSparseMatrix<double>(broken); }).find("line 3"), std::string::npos);
   std::stringstream tooBig("# sparse 2 2\n3 1 1\n");
   EXPECT_THROW(loadSparseMatrix<double>(tooBig), std::runtime_error);
 
@@ -208,7 +198,7 @@ TEST(OperatorsLinearAlgebra, SparseAndDenseTextRoundTripsAreExact) {
   saveSparseMatrix(path, r);
   EXPECT_EQ(dense(loadSparseMatrix<double>(path)), dense(r));
   std::remove(path.c_str());
-  EXPECT_NE(messageOf([&] { loadSparseMatrix<double>(path); }).find(path), std::string::npos);
+  EXPECT_NE(errorOf([&] { loadSparseMatrix<double>(path); }).find(path), std::string::npos);
 }
 
 TEST(OperatorsEigenInterop, MapsAliasTheWholeBuffer) {

@@ -6,6 +6,7 @@
 #include "geometrycentral/surface/surface_mesh.h"
 #include "geometrycentral/surface/vertex_position_geometry.h"
 
+#include <exception>
 #include <map>
 #include <memory>
 #include <string>
@@ -65,5 +66,16 @@ std::string sharedMeshPath(const std::string& name);
   } while (false)
 
 std::string testDataPath(const std::string& relative); // under tests/data
+
+// The message of the std::exception thrown by f, or "" when nothing is thrown.
+template <typename F>
+std::string errorOf(F f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
 
 } // namespace meshq_test

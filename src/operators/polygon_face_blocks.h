@@ -59,6 +59,18 @@ FaceBlocks<T> computeFaceBlocks(const PolygonCorners& corners, const Vector3* po
 
 inline size_t squareOfDegree(size_t degree) { return degree * degree; }
 
+namespace detail {
+// Emits the column of corner c's slot in its face's d×d block, at the rows of the face's corners:
+// their vertices, or their halfedges (atSides).
+template <typename T, typename EmitF>
+void emitBlockColumn(const PolygonCorners& corners, const FaceBlocks<T>& blocks, size_t c, bool atSides, EmitF& emit) {
+  const size_t f = corners.face(c), d = corners.degree(f), j = c - corners.first(f);
+  const uint32_t* row = atSides ? corners.halfedges(f) : corners.vertices(f);
+  const T* column = blocks.block(f) + j * d;
+  for (size_t i = 0; i < d; i++) emit(row[i], column[i]);
+}
+} // namespace detail
+
 // V×V Σ_f B_f, B_f d×d on the face's corners: entry (v_i, v_j) gets B_f(i, j).
 template <typename T>
 void assembleOnFaceVertices(const PolygonCorners& corners, const FaceBlocks<T>& blocks,
@@ -67,11 +79,7 @@ void assembleOnFaceVertices(const PolygonCorners& corners, const FaceBlocks<T>& 
       corners.nVertices, corners.nVertices,
       [&](size_t v, auto emit) {
         for (uint32_t k = corners.vertexStart[v]; k < corners.vertexStart[v + 1]; k++) {
-          const uint32_t c = corners.vertexCorners[k];
-          const size_t f = corners.face(c), d = corners.degree(f), j = c - corners.first(f);
-          const uint32_t* vertex = corners.vertices(f);
-          const T* column = blocks.block(f) + j * d;
-          for (size_t i = 0; i < d; i++) emit(vertex[i], column[i]);
+          detail::emitBlockColumn(corners, blocks, corners.vertexCorners[k], false, emit);
         }
       },
       matrix);
@@ -87,12 +95,7 @@ void assembleOnFaceHalfedges(const PolygonCorners& corners, const FaceBlocks<T>&
   assembleByColumns<T>(
       nHalfedges, nHalfedges,
       [&](size_t h, auto emit) {
-        const uint32_t c = cornerOf[h];
-        if (c == UINT32_MAX) return;
-        const size_t f = corners.face(c), d = corners.degree(f), j = c - corners.first(f);
-        const uint32_t* side = corners.halfedges(f);
-        const T* column = blocks.block(f) + j * d;
-        for (size_t i = 0; i < d; i++) emit(side[i], column[i]);
+        if (cornerOf[h] != UINT32_MAX) detail::emitBlockColumn(corners, blocks, cornerOf[h], true, emit);
       },
       matrix);
 }

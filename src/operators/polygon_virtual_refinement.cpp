@@ -162,24 +162,29 @@ MESHQ_OMP_FOR_CHUNKS
   }
 }
 
-void assembleVirtualRefinementLaplacian(const PolygonCorners& corners, const Vector3* positions, const double* weights,
-                                        Eigen::SparseMatrix<double>& L) {
+namespace {
+// V×V Σ_f fan(X_f, w_f), for fan = fanStiffness or fanMass.
+template <typename FanF>
+void assembleFanMatrices(const PolygonCorners& corners, const Vector3* positions, const double* weights, FanF fan,
+                         Eigen::SparseMatrix<double>& matrix) {
   const FaceBlocks<double> blocks =
       computeFaceBlocks<double>(corners, positions, squareOfDegree, [&](size_t f, const auto& X) {
-        constexpr int D = rowsOf<decltype(X)>;
-        return fanStiffness<D>(X, faceWeights<D>(corners, weights, f, X.rows()));
+        return fan(X, faceWeights<rowsOf<decltype(X)>>(corners, weights, f, X.rows()));
       });
-  assembleOnFaceVertices(corners, blocks, L);
+  assembleOnFaceVertices(corners, blocks, matrix);
+}
+} // namespace
+
+void assembleVirtualRefinementLaplacian(const PolygonCorners& corners, const Vector3* positions, const double* weights,
+                                        Eigen::SparseMatrix<double>& L) {
+  assembleFanMatrices(
+      corners, positions, weights, [](const auto& X, const auto& w) { return fanStiffness(X, w); }, L);
 }
 
 void assembleVirtualRefinementGalerkinMass(const PolygonCorners& corners, const Vector3* positions, const double* weights,
                                            Eigen::SparseMatrix<double>& M) {
-  const FaceBlocks<double> blocks =
-      computeFaceBlocks<double>(corners, positions, squareOfDegree, [&](size_t f, const auto& X) {
-        constexpr int D = rowsOf<decltype(X)>;
-        return fanMass<D>(X, faceWeights<D>(corners, weights, f, X.rows()));
-      });
-  assembleOnFaceVertices(corners, blocks, M);
+  assembleFanMatrices(
+      corners, positions, weights, [](const auto& X, const auto& w) { return fanMass(X, w); }, M);
 }
 
 void assembleVirtualRefinementLumpedMass(const PolygonCorners& corners, const Vector3* positions, const double* weights,
