@@ -9,6 +9,8 @@
 // polygon operators). A request that no pooled buffer fits first frees the whole pool, so pooled
 // memory never adds to a new peak. New large buffers are advised for huge pages (memory_advice.h).
 
+#include "geometrycentral/utilities/memory_advice.h"
+
 #include <cstddef>
 #include <memory>
 #include <type_traits>
@@ -21,8 +23,6 @@ constexpr size_t kMaxRecycledBytes = size_t(256) << 20;
 // Raw storage behind FreshBuffer: `bytes` is updated to the capacity actually handed out.
 void* acquireFreshMemory(size_t& bytes);
 void releaseFreshMemory(void* data, size_t bytes);
-// Frees every pooled buffer (tests; applications that want the memory back at once).
-void releasePooledFreshMemory();
 
 struct FreshMemoryDeleter {
   size_t bytes = 0;

@@ -1,5 +1,6 @@
 #pragma once
-// Huge-page advice for large fresh buffers (an implementation detail of meshq's containers).
+// Fresh-memory policy: huge-page advice for large fresh buffers (an implementation detail of
+// meshq's containers) and the pool of recycled scratch buffers.
 //
 // A new multi-megabyte buffer comes from the kernel untouched, and its first write page-faults
 // once per 4 KiB page (about 5 µs each here), which costs as much as the arithmetic of a cheap
@@ -13,5 +14,10 @@ namespace geometrycentral {
 
 // Advises huge pages for the 2 MiB-aligned part of [data, data + bytes) when bytes ≥ 4 MiB.
 void adviseHugePages(void* data, size_t bytes);
+
+// meshq keeps up to 256 MiB of large freed scratch buffers (those of the polygon operators) for
+// reuse, since fresh pages cost a page fault and zeroing on first touch. This returns them to the
+// system at once; they are otherwise reused or freed when a larger buffer is needed.
+void releasePooledFreshMemory();
 
 } // namespace geometrycentral
