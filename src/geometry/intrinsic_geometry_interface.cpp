@@ -7,9 +7,9 @@
 #include "geometry/kernels/angle_defect_curvatures.h"
 #include "geometry/kernels/intrinsic_lengths_areas_angles.h"
 #include "geometry/kernels/vertex_angle_area_sums.h"
-#include "mesh/vertex_boundary_flags.h"
-#include "mesh/mesh_view.h"
 #include "geometry/quantity_checks.h"
+#include "mesh/mesh_view.h"
+#include "mesh/vertex_boundary_flags.h"
 
 #include <cmath>
 #include <numeric>

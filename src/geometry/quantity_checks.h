@@ -14,10 +14,8 @@ namespace surface {
 inline void requireTriangularFace(const MeshView& m, size_t f, const char* quantity) {
   size_t h = m.fHalfedge[f];
   if (m.heNext[m.heNext[m.heNext[h]]] == h) return;
-  size_t degree = 1;
-  for (size_t g = m.heNext[h]; g != h; g = m.heNext[g]) degree++;
   throw std::runtime_error(std::string(quantity) + ": faces must be triangular (face " + std::to_string(f) +
-                           " has degree " + std::to_string(degree) + ")");
+                           " has degree " + std::to_string(m.faceDegree(f)) + ")");
 }
 
 // The same for every face; the message names the first non-triangular one.

@@ -166,8 +166,8 @@ std::vector<size_t> glueReverseSides(const Polygons& polygons, size_t nV) {
   // anywhere takes precedence over an orientation problem.
   std::vector<size_t> twinSide(nS, INVALID_IND);
   size_t nonManifoldSide = INVALID_IND, orientationProblemSide = INVALID_IND;
-#pragma omp parallel for schedule(static) reduction(min : nonManifoldSide, orientationProblemSide) \
-    if (nS >= kMinParallelIterations)
+#pragma omp parallel for schedule(dynamic, kParallelChunk) \
+    reduction(min : nonManifoldSide, orientationProblemSide) if (nS >= kMinParallelIterations)
   for (size_t s = 0; s < nS; s++) {
     size_t a = sides.tail[s], b = sides.tip[s];
     auto forward = sidesFromTo(byTail, sides, a, b);
@@ -323,7 +323,8 @@ void ManifoldSurfaceMesh::buildFromTwinSides(const Polygons& polygons, size_t nV
   // One fan per vertex: the twin().next() walk from v.halfedge() must meet every outgoing halfedge.
   // The first failing vertex is reported, whatever the thread count.
   size_t severalFans = INVALID_IND;
-#pragma omp parallel for schedule(static) reduction(min : severalFans) if (nV >= kMinParallelIterations)
+#pragma omp parallel for schedule(dynamic, kParallelChunk) reduction(min : severalFans) \
+    if (nV >= kMinParallelIterations)
   for (size_t v = 0; v < nV; v++) {
     size_t start = vHalfedgeArr[v], h = start, count = 0;
     do {

@@ -3,10 +3,11 @@
 #include "geometrycentral/surface/manifold_surface_mesh.h"
 #include "geometrycentral/surface/surface_mesh.h"
 
-#include "mesh/vertex_boundary_flags.h"
 #include "mesh/fresh_arrays.h"
 #include "mesh/index_grouping.h"
+#include "mesh/mesh_view.h"
 #include "mesh/polygon_source.h"
+#include "mesh/vertex_boundary_flags.h"
 
 #include <algorithm>
 #include <iostream>

@@ -4,8 +4,8 @@
 // entries(c, emit) calls emit(row, value) for every contribution to column c, rows in any order.
 // Contributions to the same row are summed in the order emitted; zeros are stored. Each column is
 // reduced to its distinct rows in a small per-thread buffer (detail::reduceColumn). Two passes over the
-// columns, one sizing them and one filling them; the sizing pass ignores the values, which the
-// compiler then does not compute. Columns are independent and processed in parallel, so the
+// columns, one sizing them and one filling them; the sizing pass ignores the values, so the
+// compiler can drop their computation. Columns are independent and processed in parallel, so the
 // result is bitwise identical for any thread count.
 
 #include "operators/sparse_storage.h"

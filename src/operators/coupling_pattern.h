@@ -15,6 +15,7 @@
 
 #include "geometrycentral/utilities/utilities.h"
 #include "operators/sparse_storage.h"
+#include "utilities/fresh_buffer.h"
 #include "utilities/parallel_for.h"
 
 #include <Eigen/SparseCore>
@@ -22,7 +23,6 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
-#include <memory>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -42,7 +42,7 @@ struct CouplingContribution {
 // meets coupling k and row is the other end; sorted by row, then coupling, within a column.
 struct CouplingColumns {
   std::vector<uint32_t> start;                                  // column c: keys[start[c] .. start[c + 1])
-  std::unique_ptr<uint64_t[]> keys;                             // uninitialised until bucketed
+  FreshBuffer<uint64_t> keys;                                   // uninitialised until bucketed
   std::vector<Eigen::SparseMatrix<double>::StorageIndex> outer; // the CSC column starts
 };
 
@@ -70,7 +70,7 @@ void assembleCoupledMatrix(size_t n, size_t nCouplings, EndsF ends, Contribution
     columns.start[ab.second + 1]++;
   }
   for (size_t c = 0; c < n; c++) columns.start[c + 1] += columns.start[c];
-  columns.keys.reset(new uint64_t[columns.start[n]]);
+  columns.keys = allocateFresh<uint64_t>(columns.start[n]);
   {
     std::vector<uint32_t> cursor(columns.start.begin(), columns.start.end() - 1);
     for (size_t k = 0; k < nCouplings; k++) {

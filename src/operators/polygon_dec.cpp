@@ -3,7 +3,7 @@
 
 #include "operators/polygon_dec.h"
 
-#include "operators/polygon_face_blocks.h"
+#include "operators/column_assembly.h"
 
 namespace geometrycentral {
 namespace surface {

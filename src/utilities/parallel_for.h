@@ -6,8 +6,8 @@
 // Threads take chunks of kParallelChunk consecutive iterations as they become free
 // (MESHQ_OMP_FOR_CHUNKS inside a parallel region): on a shared machine a thread whose core is
 // taken by another process then does fewer chunks, where a static split would make the loop as
-// slow as its slowest half. No loop reduces across iterations, so the results do not depend on
-// the schedule.
+// slow as its slowest half. The only reductions across iterations are exact (the mesh checks take
+// the min of a problem index), so the results do not depend on the schedule.
 
 #include <cstddef>
 

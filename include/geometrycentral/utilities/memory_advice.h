@@ -17,7 +17,8 @@ void adviseHugePages(void* data, size_t bytes);
 
 // meshq keeps up to 256 MiB of large freed scratch buffers (those of the polygon operators) for
 // reuse, since fresh pages cost a page fault and zeroing on first touch. This returns them to the
-// system at once; they are otherwise reused or freed when a larger buffer is needed.
+// system at once; they are otherwise reused or freed when a larger buffer is needed
+// (src/utilities/fresh_buffer.cpp).
 void releasePooledFreshMemory();
 
 } // namespace geometrycentral
