@@ -2,6 +2,10 @@
 
 #include "polygon_test_support.h"
 
+#include "mesh/mesh_view.h"
+#include "operators/polygon_corners.h"
+#include "operators/polygon_degoes.h"
+
 #include <gtest/gtest.h>
 
 using namespace geometrycentral;
@@ -12,13 +16,21 @@ namespace {
 
 TEST(PolygonDeGoes, EqualsTriangleOperatorsOnTriangleMeshes) {
   for (const TestMesh& m : triangleTestMeshes()) {
-    forBothModes(m, [](SurfaceMesh&, VertexPositionGeometry& g) {
+    forBothModes(m, [](SurfaceMesh& mesh, VertexPositionGeometry& g) {
       g.requirePolygonLaplacian();
       g.requirePolygonVertexLumpedMassMatrix();
       g.requirePolygonDECOperators();
       g.requireCotanLaplacian();
       g.requireVertexLumpedMassMatrix();
       g.requireDECOperators();
+      // The identity that lets a triangle mesh take the cotan kernel: checked on the polygon kernel.
+      const PolygonCorners corners{MeshView(mesh)};
+      g.requireFaceNormals();
+      g.requireFaceAreas();
+      RealSparse degoes;
+      assemblePolygonLaplacian(corners, g.vertexPositions.raw().data(), g.faceNormals.raw().data(),
+                               g.faceAreas.raw().data(), /*lambda=*/1., degoes);
+      EXPECT_LT(relativeDifference(degoes, g.cotanLaplacian), 1e-10);
       EXPECT_LT(relativeDifference(g.polygonLaplacian, g.cotanLaplacian), 1e-10);
       EXPECT_LT(relativeDifference(g.polygonVertexLumpedMassMatrix, g.vertexLumpedMassMatrix), 1e-12);
       EXPECT_LT(relativeDifference(g.polygonHodge0, g.hodge0), 1e-12);

@@ -3,6 +3,9 @@
 #include "polygon_test_support.h"
 
 #include "geometrycentral/surface/polygon_mesh_helpers.h"
+#include "mesh/mesh_view.h"
+#include "operators/polygon_corners.h"
+#include "operators/polygon_virtual_refinement.h"
 
 #include <gtest/gtest.h>
 
@@ -22,18 +25,35 @@ double fanEnergy(const Eigen::MatrixXd& poly, const Eigen::Vector3d& x) {
   return e;
 }
 
-TEST(PolygonVirtualRefinement, EqualsTriangleOperatorsOnTriangleMeshes) {
+// On triangles the fan kernels are the P1 operators: the identity that lets a triangle mesh take the
+// P1 kernels for the two masses (polygon_operators.cpp). The fan kernels are called directly here.
+TEST(PolygonVirtualRefinement, FanKernelsEqualTriangleOperatorsOnTriangleMeshes) {
   for (const TestMesh& m : triangleTestMeshes()) {
-    forBothModes(m, [](SurfaceMesh&, VertexPositionGeometry& g) {
-      g.requireSimplePolygonLaplacian();
-      g.requireSimplePolygonVertexGalerkinMassMatrix();
-      g.requireSimplePolygonVertexLumpedMassMatrix();
+    forBothModes(m, [](SurfaceMesh& mesh, VertexPositionGeometry& g) {
+      const MeshView view(mesh);
+      const PolygonCorners corners(view);
+      const Vector3* positions = g.vertexPositions.raw().data();
+      std::vector<double> weights(view.nHalfedges, 0.);
+      computeVirtualVertexWeights(view, positions, weights.data());
+      RealSparse stiffness, galerkin, lumped;
+      assembleVirtualRefinementLaplacian(corners, positions, weights.data(), stiffness);
+      assembleVirtualRefinementGalerkinMass(corners, positions, weights.data(), galerkin);
+      assembleVirtualRefinementLumpedMass(corners, positions, weights.data(), lumped);
       g.requireCotanLaplacian();
       g.requireVertexGalerkinMassMatrix();
       g.requireVertexLumpedMassMatrix();
-      EXPECT_LT(relativeDifference(g.simplePolygonLaplacian, g.cotanLaplacian), 1e-10);
-      EXPECT_LT(relativeDifference(g.simplePolygonVertexGalerkinMassMatrix, g.vertexGalerkinMassMatrix), 1e-10);
-      EXPECT_LT(relativeDifference(g.simplePolygonVertexLumpedMassMatrix, g.vertexLumpedMassMatrix), 1e-10);
+      EXPECT_LT(relativeDifference(stiffness, g.cotanLaplacian), 1e-10);
+      EXPECT_LT(relativeDifference(galerkin, g.vertexGalerkinMassMatrix), 1e-10);
+      EXPECT_LT(relativeDifference(lumped, g.vertexLumpedMassMatrix), 1e-10);
+
+      // What the geometry serves: the Laplacian from the same kernel without a weight array, the
+      // masses from the P1 kernels.
+      g.requireSimplePolygonLaplacian();
+      g.requireSimplePolygonVertexGalerkinMassMatrix();
+      g.requireSimplePolygonVertexLumpedMassMatrix();
+      EXPECT_EQ(relativeDifference(g.simplePolygonLaplacian, stiffness), 0.);
+      EXPECT_LT(relativeDifference(g.simplePolygonVertexGalerkinMassMatrix, galerkin), 1e-10);
+      EXPECT_LT(relativeDifference(g.simplePolygonVertexLumpedMassMatrix, lumped), 1e-10);
     });
   }
 }

@@ -2,15 +2,29 @@
 // in polygon_virtual_refinement, polygon_degoes and polygon_dec. Every operator is assembled face by
 // face, so it runs on any face degree and on non-manifold meshes; rows and columns are raw indices,
 // which equal the dense index quantities because meshes are compressed.
+//
+// On a triangle mesh several of them are the linear (P1) finite-element operators, and take those
+// kernels (tests/polygon_*_test.cpp check each identity against the polygon kernel):
+//  - Bunge et al.'s virtual vertex of a triangle is its centroid, so the prolonged fan functions are
+//    the linear functions on the triangle and Pᵀ F P is the P1 matrix: the Galerkin mass (A/6 on the
+//    diagonal, A/12 off it) and its row sums (A/3: the dual areas). Their Laplacian is not P1: the
+//    reference drops fan triangles of doubled area ≤ 1e-7, which the cotan Laplacian would keep.
+//  - de Goes et al.'s lumped mass A/d is A/3, the dual areas, summed in the same order.
+//  - de Goes et al.'s stabilisation sees only exact 1-forms, which every triangle reproduces, so their
+//    Laplacian is A Gᵀ G, the cotan Laplacian — given positive areas (a zero area is a 0/0 in one
+//    formula and ±∞ in the other, so such meshes keep the polygon kernel).
 
 #include "geometrycentral/surface/embedded_geometry_interface.h"
 
 #include "mesh/mesh_view.h"
+#include "operators/vertex_operators.h"
 #include "operators/diagonal_matrices.h"
 #include "operators/polygon_corners.h"
 #include "operators/polygon_dec.h"
 #include "operators/polygon_degoes.h"
 #include "operators/polygon_virtual_refinement.h"
+
+#include <algorithm>
 
 namespace geometrycentral {
 namespace surface {
@@ -29,12 +43,23 @@ void EmbeddedGeometryInterface::computeVirtualRefinementAreaWeights() {
 
 void EmbeddedGeometryInterface::computeSimplePolygonLaplacian() {
   polygonCornersQ.ensureHave();
-  virtualRefinementAreaWeightsQ.ensureHave();
-  assembleVirtualRefinementLaplacian(*polygonCorners, vertexPositions.raw().data(),
-                                     virtualRefinementAreaWeights.raw().data(), simplePolygonLaplacian);
+  vertexPositionsQ.ensureHave();
+  // A triangle's weights (1/3) are built into the kernel, so a triangle mesh needs no weight array.
+  const double* weights = nullptr;
+  if (!polygonCorners->allTriangles) {
+    virtualRefinementAreaWeightsQ.ensureHave();
+    weights = virtualRefinementAreaWeights.raw().data();
+  }
+  assembleVirtualRefinementLaplacian(*polygonCorners, vertexPositions.raw().data(), weights, simplePolygonLaplacian);
 }
 
 void EmbeddedGeometryInterface::computeSimplePolygonVertexGalerkinMassMatrix() {
+  const MeshView view(mesh);
+  if (view.allTriangles) {
+    faceAreasQ.ensureHave();
+    assembleVertexGalerkinMassMatrix(view, faceAreas.raw().data(), simplePolygonVertexGalerkinMassMatrix);
+    return;
+  }
   polygonCornersQ.ensureHave();
   virtualRefinementAreaWeightsQ.ensureHave();
   assembleVirtualRefinementGalerkinMass(*polygonCorners, vertexPositions.raw().data(),
@@ -42,6 +67,11 @@ void EmbeddedGeometryInterface::computeSimplePolygonVertexGalerkinMassMatrix() {
 }
 
 void EmbeddedGeometryInterface::computeSimplePolygonVertexLumpedMassMatrix() {
+  if (MeshView(mesh).allTriangles) {
+    vertexDualAreasQ.ensureHave();
+    diagonalMatrix(vertexDualAreas.raw().data(), vertexDualAreas.size(), simplePolygonVertexLumpedMassMatrix);
+    return;
+  }
   polygonCornersQ.ensureHave();
   virtualRefinementAreaWeightsQ.ensureHave();
   assembleVirtualRefinementLumpedMass(*polygonCorners, vertexPositions.raw().data(),
@@ -51,10 +81,17 @@ void EmbeddedGeometryInterface::computeSimplePolygonVertexLumpedMassMatrix() {
 // ---- de Goes et al.
 
 void EmbeddedGeometryInterface::computePolygonLaplacian() {
+  faceAreasQ.ensureHave();
+  const MeshView view(mesh);
+  const double* areas = faceAreas.raw().data();
+  if (view.allTriangles && std::all_of(areas, areas + view.nFaces, [](double area) { return area > 0.; })) {
+    edgeCotanWeightsQ.ensureHave();
+    assembleCotanLaplacian(view, edgeCotanWeights.raw().data(), polygonLaplacian);
+    return;
+  }
   polygonCornersQ.ensureHave();
   vertexPositionsQ.ensureHave();
   faceNormalsQ.ensureHave();
-  faceAreasQ.ensureHave();
   assemblePolygonLaplacian(*polygonCorners, vertexPositions.raw().data(), faceNormals.raw().data(),
                            faceAreas.raw().data(), polygonLambda, polygonLaplacian);
 }

@@ -65,13 +65,17 @@ namespace {
 template <int D>
 constexpr int withVirtualVertex = D == Eigen::Dynamic ? Eigen::Dynamic : D + 1;
 
-// The weights of face f, corner by corner.
+// The weights of face f, corner by corner; a triangle's are 1/3 (simplePolygonVirtualVertex), read from nowhere.
 template <int D>
 CornerVector<D> faceWeights(const PolygonCorners& corners, const double* weights, size_t f, Eigen::Index d) {
-  CornerVector<D> w(d);
-  const uint32_t* side = corners.halfedges(f);
-  for (Eigen::Index i = 0; i < d; i++) w[i] = weights[side[i]];
-  return w;
+  if constexpr (D == 3) {
+    return CornerVector<3>::Constant(1. / 3.);
+  } else {
+    CornerVector<D> w(d);
+    const uint32_t* side = corners.halfedges(f);
+    for (Eigen::Index i = 0; i < d; i++) w[i] = weights[side[i]];
+    return w;
+  }
 }
 
 // Pᵀ F P with P = [I_d; wᵀ] (see polygon_virtual_refinement.h); node d of F is the virtual vertex.

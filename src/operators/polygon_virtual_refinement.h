@@ -19,7 +19,8 @@
 namespace geometrycentral {
 namespace surface {
 
-// weights[h] is the weight of corner h.vertex() in face h.face() (interior h).
+// weights[h] is the weight of corner h.vertex() in face h.face() (interior h). The assemblers read
+// no weight of a triangle (theirs are 1/3), so weights may be null when every face is a triangle.
 void computeVirtualVertexWeights(const MeshView& m, const Vector3* positions, double* weights);
 // V×V: Σ_f S_f, Σ_f M_f, and diag of the row sums of each M_f.
 void assembleVirtualRefinementLaplacian(const PolygonCorners& corners, const Vector3* positions, const double* weights,
