@@ -2,11 +2,12 @@
 // Direct compressed-column (CSC) assembly of a sparse matrix described column by column.
 //
 // entries(c, emit) calls emit(row, value) for every contribution to column c, rows in any order.
-// Contributions to the same row are summed in the order emitted; zeros are stored. Each column is
-// reduced to its distinct rows in a small per-thread buffer (detail::reduceColumn). Two passes over the
-// columns, one sizing them and one filling them; the sizing pass ignores the values, so the
-// compiler can drop their computation. Columns are independent and processed in parallel, so the
-// result is bitwise identical for any thread count.
+// Contributions to the same row are summed in the order emitted; zeros are stored. Two passes over
+// the columns: the first counts each column's distinct rows in a small per-thread buffer
+// (detail::reduceColumn) and ignores the values, so the compiler can drop their computation; the
+// second inserts each contribution straight into its column's final storage, kept sorted by row
+// (detail::insertOrAdd), or, for a long column, reduces it in the buffer first. Columns are
+// independent and processed in parallel, so the result is bitwise identical for any thread count.
 
 #include "operators/sparse_storage.h"
 #include "utilities/parallel_for.h"
@@ -81,6 +82,29 @@ size_t reduceColumn(ColumnBuffer<Item>& column, RowF rowOf, AddF add) {
   return distinct;
 }
 
+// Adds value to row's entry among the sorted entries [begin, end) of a column, or inserts the entry
+// in its place (end grows by one).
+template <typename StorageIndex, typename T>
+void insertOrAdd(StorageIndex* inner, T* values, StorageIndex begin, StorageIndex& end, StorageIndex row,
+                 const T& value) {
+  StorageIndex j = end;
+  while (j > begin && inner[j - 1] > row) j--;
+  if (j > begin && inner[j - 1] == row) {
+    values[j - 1] += value;
+    return;
+  }
+  for (StorageIndex k = end; k > j; k--) {
+    inner[k] = inner[k - 1];
+    values[k] = values[k - 1];
+  }
+  inner[j] = row;
+  values[j] = value;
+  end++;
+}
+
+// Columns with at most this many distinct rows are filled in place; longer ones through the buffer.
+constexpr size_t kInPlaceColumnRows = 64;
+
 } // namespace detail
 
 template <typename T, typename EntriesF>
@@ -123,6 +147,13 @@ MESHQ_OMP_FOR_CHUNKS
     detail::ColumnBuffer<std::pair<size_t, T>> column;
 MESHQ_OMP_FOR_CHUNKS
     for (long long c = 0; c < static_cast<long long>(nCols); c++) {
+      if (size_t(outer[c + 1] - outer[c]) <= detail::kInPlaceColumnRows) {
+        StorageIndex filled = outer[c];
+        entries(static_cast<size_t>(c), [&](size_t row, const T& value) {
+          detail::insertOrAdd(inner, values, outer[c], filled, static_cast<StorageIndex>(row), value);
+        });
+        continue;
+      }
       column.clear();
       entries(static_cast<size_t>(c), [&](size_t row, const T& value) { column.push({row, value}); });
       using Entry = std::pair<size_t, T>;
