@@ -20,4 +20,9 @@ constexpr size_t kParallelChunk = 4096;
 #define MESHQ_PARALLEL_FOR(n)                                                                                          \
   MESHQ_PRAGMA(omp parallel for schedule(dynamic, ::geometrycentral::kParallelChunk)                                                                \
                    if (static_cast<size_t>(n) >= ::geometrycentral::kMinParallelIterations))
+// MESHQ_PARALLEL_FOR_BLOCKS(n, block): the same for a loop over the blocks of `block` consecutive
+// items out of n (block divides kParallelChunk), in chunks of the same kParallelChunk items.
+#define MESHQ_PARALLEL_FOR_BLOCKS(n, block)                                                                            \
+  MESHQ_PRAGMA(omp parallel for schedule(dynamic, ::geometrycentral::kParallelChunk / (block))                         \
+                   if (static_cast<size_t>(n) >= ::geometrycentral::kMinParallelIterations))
 #define MESHQ_OMP_FOR_CHUNKS MESHQ_PRAGMA(omp for schedule(dynamic, ::geometrycentral::kParallelChunk))

@@ -1,4 +1,5 @@
 #include "geometry/kernels/embedded_lengths_areas_angles.h"
+#include "mesh/triangle_gather.h"
 #include "utilities/parallel_for.h"
 
 namespace geometrycentral {
@@ -15,6 +16,15 @@ void faceAreasFromPositions(const MeshView& m, const Vector3* positions, double*
 }
 
 void cornerAnglesFromPositions(const MeshView& m, const Vector3* positions, double* cornerAngles) {
+  if (m.allTriangles) {
+    forEachTriangle(m, [&](size_t, const TriangleCorners& c) {
+      const Vector3 &p0 = positions[c.vertex[0]], &p1 = positions[c.vertex[1]], &p2 = positions[c.vertex[2]];
+      cornerAngles[c.halfedge[0]] = cornerAngleBetween(p2, p0, p1);
+      cornerAngles[c.halfedge[1]] = cornerAngleBetween(p0, p1, p2);
+      cornerAngles[c.halfedge[2]] = cornerAngleBetween(p1, p2, p0);
+    });
+    return;
+  }
   // Per face, walking its sides: side h = (a -> b) and its successor (b -> c) give the corner at b.
   MESHQ_PARALLEL_FOR(m.nFaces)
   for (size_t f = 0; f < m.nFaces; f++) {

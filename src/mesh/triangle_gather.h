@@ -1,0 +1,48 @@
+#pragma once
+// forEachTriangle: a parallel loop over the faces of a triangle mesh that hands each face its three
+// halfedges and vertices, gathered a block of faces at a time.
+//
+// Walking f.halfedge() -> next() -> next() and then each halfedge's vertex is a chain of dependent
+// loads into 36 MB arrays on a 1.5M-face mesh; a kernel that walks it face by face waits for each
+// load in turn. Gathering a block first is a loop of loads only, independent from face to face, which
+// the processor overlaps; the kernel then runs over the block with its indices at hand.
+
+#include "mesh/mesh_view.h"
+#include "utilities/parallel_for.h"
+
+#include <algorithm>
+#include <cstddef>
+
+namespace geometrycentral {
+namespace surface {
+
+// Face f's sides from f.halfedge() (halfedge[i] runs from vertex[i] to vertex[(i + 1) % 3]).
+struct TriangleCorners {
+  size_t halfedge[3];
+  size_t vertex[3];
+};
+
+// Calls body(f, corners) once per face; m must have only triangles (m.allTriangles).
+template <typename BodyF>
+void forEachTriangle(const MeshView& m, BodyF body) {
+  constexpr size_t kBlock = 256;
+  const size_t nBlocks = (m.nFaces + kBlock - 1) / kBlock;
+  MESHQ_PARALLEL_FOR_BLOCKS(m.nFaces, kBlock)
+  for (size_t b = 0; b < nBlocks; b++) {
+    const size_t begin = b * kBlock, end = std::min(m.nFaces, begin + kBlock);
+    TriangleCorners block[kBlock];
+    for (size_t f = begin; f < end; f++) {
+      TriangleCorners& c = block[f - begin];
+      c.halfedge[0] = m.fHalfedge[f];
+      c.halfedge[1] = m.heNext[c.halfedge[0]];
+      c.halfedge[2] = m.heNext[c.halfedge[1]];
+      c.vertex[0] = m.tail(c.halfedge[0]);
+      c.vertex[1] = m.tail(c.halfedge[1]);
+      c.vertex[2] = m.tip(c.halfedge[1]); // beside vertex[1] in memory on a manifold mesh
+    }
+    for (size_t f = begin; f < end; f++) body(f, block[f - begin]);
+  }
+}
+
+} // namespace surface
+} // namespace geometrycentral
