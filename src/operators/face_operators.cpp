@@ -5,6 +5,7 @@
 #include "operators/coupling_pattern.h"
 #include "operators/edge_walks.h"
 
+#include <stdexcept>
 #include <utility>
 
 namespace geometrycentral {
@@ -25,7 +26,25 @@ void assembleFaceConnectionLaplacian(const MeshView& m, const Vector2* transport
     Complex aToB(t.x, t.y);
     return CouplingContribution<Complex>{Complex(1.), -(side == 0 ? aToB : std::conj(aToB))};
   };
-  assembleCoupledMatrix<Complex>(m.nFaces, m.nEdges, ends, contribution, L);
+  if (!m.implicitTwin) {
+    assembleCoupledMatrix<Complex>(m.nFaces, m.nEdges, ends, contribution, L);
+    return;
+  }
+  if (m.nHalfedges >= (uint64_t(1) << 32)) {
+    throw std::runtime_error("faceConnectionLaplacian: the mesh is too large for 32-bit incidences");
+  }
+  // Manifold: face f meets coupling e = h / 2 at each side h whose twin is interior, as side 0 when
+  // h = 2e is e.halfedge(), so its incidence 2e + side is h itself.
+  auto keysOf = [&](size_t f, auto push) {
+    const size_t first = m.fHalfedge[f];
+    size_t h = first;
+    do {
+      const size_t other = m.heFace[h ^ 1];
+      if (other < m.nFaces) push((uint64_t(other) << 32) | h);
+      h = m.heNext[h];
+    } while (h != first);
+  };
+  assembleCoupledMatrixByColumn<Complex>(m.nFaces, keysOf, contribution, L);
 }
 
 } // namespace surface
