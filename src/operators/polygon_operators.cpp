@@ -9,22 +9,22 @@
 //    the linear functions on the triangle and Pᵀ F P is the P1 matrix: the Galerkin mass (A/6 on the
 //    diagonal, A/12 off it) and its row sums (A/3: the dual areas). Their Laplacian is not P1: the
 //    reference drops fan triangles of doubled area ≤ 1e-7, which the cotan Laplacian would keep.
-//  - de Goes et al.'s lumped mass A/d is A/3, the dual areas, summed in the same order.
 //  - de Goes et al.'s stabilisation sees only exact 1-forms, which every triangle reproduces, so their
-//    Laplacian is A Gᵀ G, the cotan Laplacian — given positive areas (a zero area is a 0/0 in one
-//    formula and ±∞ in the other, so such meshes keep the polygon kernel).
+//    Laplacian is A Gᵀ G, the cotan Laplacian — given positive finite areas (a zero area is a 0/0 in
+//    one formula and ±∞ in the other, so such meshes keep the polygon kernel and its NaN placement).
 
 #include "geometrycentral/surface/embedded_geometry_interface.h"
 
 #include "mesh/mesh_view.h"
-#include "operators/vertex_operators.h"
 #include "operators/diagonal_matrices.h"
 #include "operators/polygon_corners.h"
 #include "operators/polygon_dec.h"
 #include "operators/polygon_degoes.h"
 #include "operators/polygon_virtual_refinement.h"
+#include "operators/vertex_operators.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace geometrycentral {
 namespace surface {
@@ -84,7 +84,9 @@ void EmbeddedGeometryInterface::computePolygonLaplacian() {
   faceAreasQ.ensureHave();
   const MeshView view(mesh);
   const double* areas = faceAreas.raw().data();
-  if (view.allTriangles && std::all_of(areas, areas + view.nFaces, [](double area) { return area > 0.; })) {
+  const bool positiveAreas =
+      std::all_of(areas, areas + view.nFaces, [](double area) { return std::isfinite(area) && area > 0.; });
+  if (view.allTriangles && positiveAreas) {
     edgeCotanWeightsQ.ensureHave();
     assembleCotanLaplacian(view, edgeCotanWeights.raw().data(), polygonLaplacian);
     return;
