@@ -5,7 +5,7 @@
 
 Prints, for the target mesh: every case with the medians of meshq (1 and 2 threads), the
 bare-array baseline and geometry-central, their ratios and the issue-8 targets (✓/✗); the peak
-memory; the scaling with mesh size of a few cases (and a CSV + PNG plot of it); and, when both
+memory; direct against triplet assembly; the scaling with mesh size of a few cases (and a CSV + PNG plot of it); and, when both
 allocator settings were measured, the two side by side.
 """
 import argparse
@@ -160,6 +160,23 @@ def scaling(results, csv_path):
     return "\n".join(lines)
 
 
+def assembly_table(results, mesh):
+    """Direct compressed-column assembly (meshq and the bare loop) against triplets + setFromTriplets."""
+    lines = ["| operator | meshq 1T ms | bare direct ms | bare triplets ms | triplets / meshq | triplets / bare direct |",
+             "|---|---|---|---|---|---|"]
+    for (name, m), row in sorted(results.items()):
+        if m != mesh or not name.startswith("bare-triplets/"):
+            continue
+        case = name.split("/", 1)[1]
+        triplets = ms(row.get("meshq-1t"))
+        meshq = ms(results.get(("quantity/" + case, mesh), {}).get("meshq-1t"))
+        direct = ms(results.get(("bare-quantity/" + case, mesh), {}).get("meshq-1t"))
+        ratio = lambda a, b: a / b if a and b else None
+        lines.append("| %s | %s | %s | %s | %s | %s |" % (case, fmt(meshq), fmt(direct), fmt(triplets),
+                                                          fmt(ratio(triplets, meshq)), fmt(ratio(triplets, direct))))
+    return "\n".join(lines) if len(lines) > 2 else ""
+
+
 def faces_of(results, mesh):
     for (name, m), row in results.items():
         if m == mesh:
@@ -185,6 +202,9 @@ def main():
     print("## %s, allocator: %s, single-threaded columns in %s time\n"
           % (args.target_mesh, args.allocator, "wall-clock" if args.metric == "wall" else "CPU"))
     print(main_table(results, args.target_mesh) + "\n")
+    assembly = assembly_table(results, args.target_mesh)
+    if assembly:
+        print("## Direct against triplet assembly\n\n" + assembly + "\n")
     memory = memory_table(directory)
     if memory:
         print("## Peak memory\n\n" + memory + "\n")

@@ -2,6 +2,7 @@
 
 #include "bare/bare_cases.h"
 #include "bare/bare_construction.h"
+#include "bare/bare_triplet_assembly.h"
 #include "bench_meshes.h"
 #include "bench_support.h"
 #include "quantity_cases.h"
@@ -28,26 +29,28 @@ PlainSoup bareParse(const std::string& path, const std::string& extension) {
   return extension == ".obj" ? parseObjPlain(path) : readBinaryPlyPlain(path);
 }
 
-void benchBareQuantity(benchmark::State& state, const std::string& meshName, const std::string& caseName) {
+// Times compute(mesh, inputs) on the case's bare inputs; toBare turns its result into a bare
+// result, checked once per case and mesh (not per repetition) against meshq's quantity.
+template <typename ComputeF, typename ToBareF>
+void benchBare(benchmark::State& state, const std::string& family, const std::string& meshName,
+               const std::string& caseName, ComputeF compute, ToBareF toBare) {
   const BareMesh& mesh = bareMesh(meshName);
   state.counters["faces"] = mesh.nFaces;
   BareInputs inputs;
   computeBareDependencies(mesh, caseName, inputs);
-  BareKernel kernel = bareKernel(caseName);
-  BareValue result;
+  decltype(compute(mesh, inputs)) result;
   for (auto _ : state) {
-    timeIteration(state, [&] { result = kernel(mesh, inputs); });
+    timeIteration(state, [&] { result = compute(mesh, inputs); });
   }
-  // Checked once per case and mesh (not per repetition).
-  static std::map<std::string, std::string> checked; // case/mesh -> "" or meshq's error
+  static std::map<std::string, std::string> checked; // family/case/mesh -> "" or meshq's error
   static std::map<std::string, double> difference;
-  const std::string key = caseName + "/" + meshName;
+  const std::string key = family + "/" + caseName + "/" + meshName;
   if (!checked.count(key)) {
     try {
       BenchMesh& benchmarkMesh = benchMesh(meshName);
       VertexPositionGeometry geometry(benchmarkMesh.mesh(true), benchmarkMesh.positions(true));
       quantityCase(caseName).require(geometry);
-      difference[key] = relativeDifferenceToMeshq(caseName, geometry, mesh, result);
+      difference[key] = relativeDifferenceToMeshq(caseName, geometry, mesh, toBare(result));
       checked[key] = "";
     } catch (const std::exception& e) {
       checked[key] = std::string("meshq: ") + e.what();
@@ -58,6 +61,11 @@ void benchBareQuantity(benchmark::State& state, const std::string& meshName, con
   } else {
     state.SetLabel(checked[key]);
   }
+}
+
+void benchBareQuantity(benchmark::State& state, const std::string& meshName, const std::string& caseName) {
+  benchBare(state, "bare-quantity", meshName, caseName, bareKernel(caseName),
+            [](const BareValue& value) { return value; });
 }
 
 } // namespace
@@ -99,6 +107,15 @@ void registerBareBenchmarks(const std::string& meshName) {
       });
     }
   }
+  // Direct assembly against the generic triplet route, on the same inputs.
+  auto addTriplets = [&](const std::string& caseName, auto assemble) {
+    addBenchmark("bare-triplets/" + caseName + suffix, [=](benchmark::State& state) {
+      benchBare(state, "bare-triplets", meshName, caseName, assemble,
+                [](const auto& matrix) { return toBareValue(matrix); });
+    });
+  };
+  addTriplets("cotanLaplacian", cotanLaplacianThroughTriplets);
+  addTriplets("vertexConnectionLaplacian", vertexConnectionLaplacianThroughTriplets);
   for (const QuantityCase& quantity : quantityCases()) {
     if (!bareKernel(quantity.name)) continue;
     std::string caseName = quantity.name;
