@@ -107,7 +107,14 @@ void registerBareBenchmarks(const std::string& meshName) {
       });
     }
   }
-  // Direct assembly against the generic triplet route, on the same inputs.
+  for (const QuantityCase& quantity : quantityCases()) {
+    if (!bareKernel(quantity.name)) continue;
+    std::string caseName = quantity.name;
+    addBenchmark("bare-quantity/" + caseName + suffix,
+        [=](benchmark::State& state) { benchBareQuantity(state, meshName, caseName); });
+  }
+  // Direct assembly against the generic triplet route, on the same inputs (registered last, so that
+  // the triplet lists, freed, do not change the heap the other bare cases start from).
   auto addTriplets = [&](const std::string& caseName, auto assemble) {
     addBenchmark("bare-triplets/" + caseName + suffix, [=](benchmark::State& state) {
       benchBare(state, "bare-triplets", meshName, caseName, assemble,
@@ -116,12 +123,6 @@ void registerBareBenchmarks(const std::string& meshName) {
   };
   addTriplets("cotanLaplacian", cotanLaplacianThroughTriplets);
   addTriplets("vertexConnectionLaplacian", vertexConnectionLaplacianThroughTriplets);
-  for (const QuantityCase& quantity : quantityCases()) {
-    if (!bareKernel(quantity.name)) continue;
-    std::string caseName = quantity.name;
-    addBenchmark("bare-quantity/" + caseName + suffix,
-        [=](benchmark::State& state) { benchBareQuantity(state, meshName, caseName); });
-  }
 }
 
 } // namespace bench
