@@ -235,6 +235,43 @@ TEST(ParallelDeterminism, MeshConstruction) {
   EXPECT_TRUE(connectivityBytes(manifold1) == connectivityBytes(manifold2));
 }
 
+// A general mesh's vertex lists and orientations, beyond its connectivity arrays.
+Bytes generalMeshBytes(SurfaceMesh& m) {
+  Bytes out = connectivityBytes(m);
+  std::vector<size_t> walks;
+  for (Vertex v : m.vertices()) {
+    for (Halfedge h : v.outgoingHalfedges()) walks.push_back(h.getIndex());
+    walks.push_back(INVALID_IND);
+    for (Halfedge h : v.incomingHalfedges()) walks.push_back(h.getIndex());
+    walks.push_back(INVALID_IND);
+  }
+  std::vector<char> orientation;
+  for (Halfedge h : m.halfedges()) orientation.push_back(h.orientation());
+  out.push_back(bytesOf(walks.data(), walks.size()));
+  out.push_back(bytesOf(orientation.data(), orientation.size()));
+  return out;
+}
+
+// Quads and triangles, more than 20,000 vertices, with non-manifold edges (repeated faces) and
+// inconsistently oriented faces, so every parallel step of general construction runs.
+TEST(ParallelDeterminism, GeneralMeshConstructionWithNonManifoldEdges) {
+  DefaultThreadsAfterTest restore;
+  std::vector<std::vector<size_t>> polygons = meshq_test::torus(2.0, 0.7, 240, 120, false).polygons;
+  const size_t nQuads = polygons.size();
+  for (size_t f = 0; f < nQuads; f += 7) polygons.push_back({polygons[f][0], polygons[f][1], polygons[f][2]});
+  for (size_t f = 0; f < nQuads; f += 11) polygons.push_back(polygons[f]);
+  for (size_t f = 0; f < polygons.size(); f += 5) std::reverse(polygons[f].begin(), polygons[f].end());
+  Bytes result[3];
+  for (int threads : {1, 2, 3}) {
+    setNumThreads(threads);
+    SurfaceMesh mesh(polygons);
+    result[threads - 1] = generalMeshBytes(mesh);
+    if (threads == 1) mesh.validateConnectivity();
+  }
+  EXPECT_TRUE(result[0] == result[1]);
+  EXPECT_TRUE(result[0] == result[2]);
+}
+
 TEST(ParallelDeterminism, Readers) {
   DefaultThreadsAfterTest restore;
   auto [mesh, geometry] = meshq_test::makeManifold(meshq_test::icosphere(5));

@@ -4,6 +4,8 @@
 #include "geometrycentral/utilities/memory_advice.h"
 
 #include <cstddef>
+#include <functional>
+#include <initializer_list>
 #include <vector>
 
 namespace geometrycentral {
@@ -17,6 +19,15 @@ void fillFresh(std::vector<T>& array, size_t n, const T& value = T()) {
   array.reserve(n);
   adviseHugePages(array.data(), n * sizeof(T));
   array.assign(n, value);
+}
+
+// Runs the fills (fillFresh calls on different arrays), concurrently when `large`, one per thread
+// at a time: filling a fresh array is a serial pass of page faults and zeroing over its memory, so
+// the threads fill different arrays. Listing the largest first balances the threads.
+inline void fillConcurrently(bool large, std::initializer_list<std::function<void()>> fills) {
+  const std::vector<std::function<void()>> jobs(fills);
+#pragma omp parallel for schedule(dynamic, 1) if (large)
+  for (size_t i = 0; i < jobs.size(); i++) jobs[i]();
 }
 
 } // namespace surface

@@ -56,10 +56,10 @@ std::string faceList(const std::vector<size_t>& faces) {
 
 // Sides with tail a and tip b, found in a's group (sorted by tip).
 std::pair<size_t, size_t> sidesFromTo(const detail::IndexGroups& byTail, const SideTable& sides, size_t a, size_t b) {
-  auto first = byTail.items.begin() + byTail.begin(a), last = byTail.items.begin() + byTail.end(a);
+  const size_t *first = byTail.first(a), *last = byTail.last(a);
   auto lo = std::lower_bound(first, last, b, [&](size_t s, size_t v) { return sides.tip[s] < v; });
   auto hi = std::upper_bound(lo, last, b, [&](size_t v, size_t s) { return v < sides.tip[s]; });
-  return {static_cast<size_t>(lo - byTail.items.begin()), static_cast<size_t>(hi - byTail.items.begin())};
+  return {static_cast<size_t>(lo - byTail.items.get()), static_cast<size_t>(hi - byTail.items.get())};
 }
 
 // Side s's edge is shared by three or more faces.
@@ -156,7 +156,7 @@ std::vector<size_t> glueReverseSides(const Polygons& polygons, size_t nV) {
   detail::IndexGroups byTail = detail::groupByKey(nS, nV, [&](size_t s) { return sides.tail[s]; });
   MESHQ_PARALLEL_FOR(nV)
   for (size_t v = 0; v < nV; v++) {
-    std::sort(byTail.items.begin() + byTail.begin(v), byTail.items.begin() + byTail.end(v), [&](size_t a, size_t b) {
+    std::sort(byTail.first(v), byTail.last(v), [&](size_t a, size_t b) {
       return sides.tip[a] != sides.tip[b] ? sides.tip[a] < sides.tip[b] : a < b;
     });
   }

@@ -3,11 +3,13 @@
 #include "geometrycentral/surface/manifold_surface_mesh.h"
 #include "geometrycentral/surface/surface_mesh.h"
 
+#include "mesh/block_scan.h"
 #include "mesh/fresh_arrays.h"
 #include "mesh/index_grouping.h"
 #include "mesh/mesh_view.h"
 #include "mesh/polygon_source.h"
 #include "mesh/vertex_boundary_flags.h"
+#include "utilities/parallel_for.h"
 
 #include <algorithm>
 #include <iostream>
@@ -45,20 +47,94 @@ SurfaceMesh::SurfaceMesh(const std::vector<std::vector<size_t>>& polygons,
   }
 }
 
+namespace {
+
+// A corner seen from its vertex v: the halfedge leaving v and the one arriving at v in its face,
+// with their other endpoints. Recorded per vertex, so that the vertex's lists and edges are built
+// from consecutive memory.
+struct CornerRecord {
+  size_t out, outTip;
+  size_t in, inTail;
+};
+
+// Links map(*first), ..., map(*(last - 1)) into a circular list through next[]: each points to the
+// following one, the last back to the first.
+template <typename Map>
+void linkCircularList(const CornerRecord* first, const CornerRecord* last, Map map, std::vector<size_t>& next) {
+  for (const CornerRecord* c = first; c + 1 != last; ++c) next[map(*c)] = map(*(c + 1));
+  next[map(*(last - 1))] = map(*first);
+}
+
+// A halfedge between vertex v and a higher vertex; ordered by that vertex, then by index.
+struct EdgeSide {
+  size_t high, he;
+  bool leavesLow; // runs from v to `high`
+  bool operator<(const EdgeSide& o) const { return high != o.high ? high < o.high : he < o.he; }
+};
+
+// Sorts a vertex's edge sides: usually a handful, for which an insertion sort is fastest.
+void sortEdgeSides(EdgeSide* first, EdgeSide* last) {
+  constexpr ptrdiff_t kInsertionSortMax = 16;
+  if (last - first > kInsertionSortMax) {
+    std::sort(first, last);
+    return;
+  }
+  for (EdgeSide* it = first + 1; it < last; ++it) {
+    const EdgeSide side = *it;
+    EdgeSide* hole = it;
+    for (; hole != first && side < *(hole - 1); --hole) *hole = *(hole - 1);
+    *hole = side;
+  }
+}
+
+// Writes the halfedges between v and higher vertices, from v's corners, to `sides` (room for two
+// per corner), sorted; returns the end of what it wrote.
+EdgeSide* collectEdgeSides(size_t v, const CornerRecord* first, const CornerRecord* last, EdgeSide* sides) {
+  EdgeSide* end = sides;
+  for (const CornerRecord* c = first; c != last; ++c) {
+    if (c->outTip > v) *end++ = {c->outTip, c->out, true};
+    if (c->inTail > v) *end++ = {c->inTail, c->in, false};
+  }
+  sortEdgeSides(sides, end);
+  return end;
+}
+
+// Makes every run of sorted edge sides with the same higher endpoint one edge: its first halfedge
+// h0 is the edge's halfedge (stored in heEdge for now), and the sibling cycle is h0 -> hn -> ... ->
+// h1 -> h0 (each later halfedge is inserted right after h0, as in the reference). Hence a halfedge
+// is the first of its edge exactly when its sibling is not below it.
+void linkEdgeGroups(const EdgeSide* first, const EdgeSide* last, std::vector<size_t>& heEdge,
+                    std::vector<size_t>& heSibling, std::vector<char>& heOrient) {
+  for (const EdgeSide* groupStart = first; groupStart != last;) {
+    const EdgeSide* groupEnd = groupStart;
+    while (groupEnd != last && groupEnd->high == groupStart->high) ++groupEnd;
+    for (const EdgeSide* side = groupStart; side != groupEnd; ++side) {
+      heEdge[side->he] = groupStart->he;
+      heSibling[side->he] = (side == groupStart ? groupEnd - 1 : side - 1)->he;
+      heOrient[side->he] = side->leavesLow == groupStart->leavesLow;
+    }
+    groupStart = groupEnd;
+  }
+}
+
+} // namespace
+
 template <typename Polygons>
 void SurfaceMesh::buildGeneral(const Polygons& polygons) {
   const size_t nV = detail::validatePolygons(polygons);
   const size_t nF = polygons.size();
 
-  // Halfedges face by face, side by side: the halfedge of side s of face f is offset(f) + s.
-  size_t nH = 0;
-  for (size_t f = 0; f < nF; f++) nH += polygons.degree(f);
-  fillFresh(heNextArr, nH);
-  fillFresh(heVertexArr, nH);
-  fillFresh(heFaceArr, nH);
-  fHalfedgeArr.resize(nF);
-  size_t h = 0;
-  for (size_t f = 0; f < nF; f++) {
+  // Halfedges face by face, side by side: the halfedge of side s of face f is fHalfedge(f) + s.
+  const detail::BlockScan faceStart(nF, [&](size_t f) { return polygons.degree(f); });
+  const size_t nH = faceStart.total();
+  fillConcurrently(nH >= kMinParallelIterations,
+                   {[&] { fillFresh(heNextArr, nH); }, [&] { fillFresh(heVertexArr, nH); },
+                    [&] { fillFresh(heFaceArr, nH); }, [&] { fillFresh(heVertOutNextArr, nH); },
+                    [&] { fillFresh(heVertInNextArr, nH); }, [&] { fillFresh(heEdgeArr, nH); },
+                    [&] { fillFresh(heSiblingArr, nH); }, [&] { fillFresh(fHalfedgeArr, nF); },
+                    [&] { fillFresh(vHeOutStartArr, nV); }, [&] { fillFresh(vHeInStartArr, nV); },
+                    [&] { fillFresh(vHalfedgeArr, nV); }, [&] { fillFresh(heOrientArr, nH); }});
+  faceStart.forEach([&](size_t f, size_t h) {
     const size_t degree = polygons.degree(f);
     const auto* poly = polygons.corners(f);
     fHalfedgeArr[f] = h;
@@ -67,76 +143,51 @@ void SurfaceMesh::buildGeneral(const Polygons& polygons) {
       heFaceArr[h + s] = f;
       heNextArr[h + s] = h + (s + 1) % degree;
     }
-    h += degree;
-  }
-  auto tipOf = [&](size_t he) { return heVertexArr[heNextArr[he]]; };
+  });
 
-  // Edges: halfedges grouped by their lower endpoint, then by the higher one. The first halfedge
-  // h0 of a group is the edge's halfedge, and edges are numbered in the order of their first
-  // halfedge. The sibling cycle is h0 -> hn -> ... -> h1 -> h0 (each later halfedge is inserted
-  // right after h0, as in the reference).
-  fillFresh(heEdgeArr, nH);
-  fillFresh(heSiblingArr, nH);
+  // The corners at each vertex, in the order of their outgoing halfedges (a vertex has at least one:
+  // every vertex is referenced). The arriving halfedges are then in index order too: faces own
+  // increasing ranges of halfedges and pass through a vertex at most once.
+  auto cornerAtTail = [&](size_t he) {
+    const size_t f = heFaceArr[he];
+    const size_t in = he != fHalfedgeArr[f] ? he - 1 : (f + 1 < nF ? fHalfedgeArr[f + 1] : nH) - 1;
+    return CornerRecord{he, heVertexArr[heNextArr[he]], in, heVertexArr[in]};
+  };
+  const detail::Groups<CornerRecord> corners =
+      detail::groupItemsByKey(nH, nV, [&](size_t he) { return heVertexArr[he]; }, cornerAtTail);
+
+  // Per vertex: the circular outgoing and incoming lists, in halfedge index order (v.halfedge() is
+  // the last outgoing halfedge, the one at v's last corner in input order), and the edges to
+  // higher vertices, each a group of the halfedges between the two, in index order.
+#pragma omp parallel if (nV >= kMinParallelIterations)
   {
-    detail::IndexGroups byLow =
-        detail::groupByKey(nH, nV, [&](size_t he) { return std::min(heVertexArr[he], tipOf(he)); });
-    auto highOf = [&](size_t he) { return std::max(heVertexArr[he], tipOf(he)); };
+    std::vector<EdgeSide> sides; // scratch, two per corner
+    MESHQ_OMP_FOR_CHUNKS
     for (size_t v = 0; v < nV; v++) {
-      auto first = byLow.items.begin() + byLow.begin(v), last = byLow.items.begin() + byLow.end(v);
-      std::sort(first, last, [&](size_t a, size_t b) {
-        size_t ha = highOf(a), hb = highOf(b);
-        return ha != hb ? ha < hb : a < b;
-      });
-      for (auto groupStart = first; groupStart != last;) {
-        auto groupEnd = groupStart;
-        while (groupEnd != last && highOf(*groupEnd) == highOf(*groupStart)) ++groupEnd;
-        for (auto it = groupStart; it != groupEnd; ++it) {
-          heEdgeArr[*it] = *groupStart; // the group's first halfedge, for now
-          heSiblingArr[*it] = (it == groupStart) ? *(groupEnd - 1) : *(it - 1);
-        }
-        groupStart = groupEnd;
-      }
+      const CornerRecord *first = corners.first(v), *last = corners.last(v);
+      if (sides.size() < 2 * size_t(last - first)) sides.resize(2 * size_t(last - first));
+      linkCircularList(first, last, [](const CornerRecord& c) { return c.out; }, heVertOutNextArr);
+      linkCircularList(first, last, [](const CornerRecord& c) { return c.in; }, heVertInNextArr);
+      vHeOutStartArr[v] = first->out;
+      vHeInStartArr[v] = first->in;
+      vHalfedgeArr[v] = (last - 1)->out;
+      linkEdgeGroups(sides.data(), collectEdgeSides(v, first, last, sides.data()), heEdgeArr, heSiblingArr,
+                     heOrientArr);
     }
-  }
-  for (size_t he = 0; he < nH; he++) {
-    if (heEdgeArr[he] == he) {
-      eHalfedgeArr.push_back(he);
-      heEdgeArr[he] = eHalfedgeArr.size() - 1;
-    } else {
-      heEdgeArr[he] = heEdgeArr[heEdgeArr[he]]; // the first halfedge already holds its edge index
-    }
-  }
-  heOrientArr.resize(nH);
-  for (size_t he = 0; he < nH; he++) {
-    heOrientArr[he] = heVertexArr[he] == heVertexArr[eHalfedgeArr[heEdgeArr[he]]];
   }
 
-  // Circular outgoing and incoming lists per vertex, in halfedge index order. v.halfedge() is the
-  // last outgoing halfedge: the one at v's last corner in input order.
-  fillFresh(heVertOutNextArr, nH);
-  fillFresh(heVertInNextArr, nH);
-  vHeOutStartArr.assign(nV, INVALID_IND);
-  vHeInStartArr.assign(nV, INVALID_IND);
-  vHalfedgeArr.assign(nV, INVALID_IND);
-  std::vector<size_t> lastIn(nV, INVALID_IND);
+  // Edges are numbered in the order of their first halfedge.
+  auto isEdgeHalfedge = [&](size_t he) { return heSiblingArr[he] >= he; };
+  const detail::BlockScan edgeIndex(nH, [&](size_t he) { return size_t(isEdgeHalfedge(he)); });
+  fillFresh(eHalfedgeArr, edgeIndex.total());
+  edgeIndex.forEach([&](size_t he, size_t e) {
+    if (!isEdgeHalfedge(he)) return;
+    eHalfedgeArr[e] = he;
+    heEdgeArr[he] = e;
+  });
+  MESHQ_PARALLEL_FOR(nH)
   for (size_t he = 0; he < nH; he++) {
-    size_t tail = heVertexArr[he], tip = tipOf(he);
-    if (vHalfedgeArr[tail] == INVALID_IND) {
-      vHeOutStartArr[tail] = he;
-    } else {
-      heVertOutNextArr[vHalfedgeArr[tail]] = he;
-    }
-    vHalfedgeArr[tail] = he;
-    if (lastIn[tip] == INVALID_IND) {
-      vHeInStartArr[tip] = he;
-    } else {
-      heVertInNextArr[lastIn[tip]] = he;
-    }
-    lastIn[tip] = he;
-  }
-  for (size_t v = 0; v < nV; v++) {
-    heVertOutNextArr[vHalfedgeArr[v]] = vHeOutStartArr[v];
-    heVertInNextArr[lastIn[v]] = vHeInStartArr[v];
+    if (!isEdgeHalfedge(he)) heEdgeArr[he] = heEdgeArr[heEdgeArr[he]]; // the first halfedge holds its edge index
   }
 
   nHalfedgesCount = nH;
