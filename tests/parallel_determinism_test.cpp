@@ -291,6 +291,23 @@ TEST(ParallelDeterminism, Readers) {
   }
 }
 
+// Constructing a Mesh from the polygons fails with 1 and 2 threads alike, naming `problem`.
+template <typename Mesh>
+void expectSameErrorWithOneAndTwoThreads(const std::vector<std::vector<size_t>>& polygons, const char* problem) {
+  std::string message[2];
+  for (int threads : {1, 2}) {
+    setNumThreads(threads);
+    try {
+      Mesh mesh(polygons);
+      ADD_FAILURE() << problem << ": no error";
+    } catch (const std::runtime_error& e) {
+      message[threads - 1] = e.what();
+    }
+  }
+  EXPECT_NE(message[0].find(problem), std::string::npos) << message[0];
+  EXPECT_EQ(message[0], message[1]);
+}
+
 // Construction errors on meshes large enough for the parallel checks: the first problem in input
 // order is reported, whatever the thread count.
 TEST(ParallelDeterminism, ConstructionErrors) {
@@ -307,18 +324,25 @@ TEST(ParallelDeterminism, ConstructionErrors) {
   }
   const std::pair<const std::vector<std::vector<size_t>>*, const char*> cases[] = {
       {&repeated, "non-manifold edge"}, {&flipped, "inconsistent face orientation"}, {&pinched, "non-manifold vertex 0 "}};
-  for (const auto& [polygons, problem] : cases) {
-    std::string message[2];
-    for (int threads : {1, 2}) {
-      setNumThreads(threads);
-      try {
-        ManifoldSurfaceMesh mesh(*polygons);
-        ADD_FAILURE() << problem << ": no error";
-      } catch (const std::runtime_error& e) {
-        message[threads - 1] = e.what();
-      }
-    }
-    EXPECT_NE(message[0].find(problem), std::string::npos) << message[0];
-    EXPECT_EQ(message[0], message[1]);
+  for (const auto& [polygons, problem] : cases) expectSameErrorWithOneAndTwoThreads<ManifoldSurfaceMesh>(*polygons, problem);
+}
+
+// Invalid polygons in a list long enough for the parallel validation: the first problem is
+// reported, whatever the thread count.
+TEST(ParallelDeterminism, PolygonValidationErrors) {
+  DefaultThreadsAfterTest restore;
+  const std::vector<std::vector<size_t>> sphere = meshq_test::icosphere(6).polygons;
+  std::vector<std::vector<size_t>> repeated = sphere, tooSmall = sphere, unreferenced = sphere;
+  repeated[50000] = {1, 2, 1};
+  repeated[70000] = {3, 4, 3};
+  tooSmall[60000] = {5, 6};
+  tooSmall[75000] = {5, 6};
+  for (std::vector<size_t>& face : unreferenced) {
+    for (size_t& v : face) v = v >= 30000 ? v + 1 : v;
   }
+  const std::pair<const std::vector<std::vector<size_t>>*, const char*> cases[] = {
+      {&repeated, "face 50000 repeats vertex 1"},
+      {&tooSmall, "face 60000 has 2 vertices"},
+      {&unreferenced, "vertex 30000 is not referenced"}};
+  for (const auto& [polygons, problem] : cases) expectSameErrorWithOneAndTwoThreads<SurfaceMesh>(*polygons, problem);
 }
