@@ -50,11 +50,11 @@ template <typename ReadSome>
 FileBuffer readAll(size_t sizeHint, ReadSome readSome) {
   FileBuffer buffer;
   size_t capacity = std::max<size_t>(sizeHint + 1, 1 << 16);
-  buffer.bytes.reset(new char[capacity]);
+  buffer.bytes = allocateFresh<char>(capacity);
   while (true) {
     if (buffer.size == capacity) {
       size_t newCapacity = capacity * 2;
-      std::unique_ptr<char[]> bigger(new char[newCapacity]);
+      FreshBuffer<char> bigger = allocateFresh<char>(newCapacity);
       std::memcpy(bigger.get(), buffer.bytes.get(), buffer.size);
       buffer.bytes = std::move(bigger);
       capacity = newCapacity;

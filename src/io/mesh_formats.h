@@ -12,6 +12,7 @@
 #include "geometrycentral/surface/simple_polygon_mesh.h"
 
 #include "io/flat_soup.h"
+#include "utilities/fresh_buffer.h"
 
 #include <cstddef>
 #include <ostream>
@@ -23,9 +24,10 @@ namespace geometrycentral {
 namespace surface {
 namespace io {
 
-// A whole file (or stream) in memory.
+// A whole file (or stream) in memory; a FreshBuffer, so that a large file is read into pages
+// advised for huge pages, or recycled from an earlier read.
 struct FileBuffer {
-  std::unique_ptr<char[]> bytes;
+  FreshBuffer<char> bytes;
   size_t size = 0;
   const char* begin() const { return bytes.get(); }
   const char* end() const { return bytes.get() + size; }
