@@ -133,3 +133,24 @@ TEST(IoObj, ChunkedParseIsDeterministic) {
   std::string message = parseError(broken, "obj", "big.obj");
   EXPECT_NE(message.find("big.obj, line " + std::to_string(lines + 1) + ":"), std::string::npos) << message;
 }
+
+// The first pass counts every face's corners so that the parse writes them in place: comments,
+// blanks and CRLF on face lines count as the parser reads them, in every chunk of a large file.
+TEST(IoObj, FaceCornerCountsWithCommentsAndBlanks) {
+  std::string text = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\n";
+  const char* const faceLines[] = {"f 1 2 3 # 4 5 6\n", "f\t1  2\t3 4 \r\n", "  f 2 3 4 #\n"};
+  const std::vector<size_t> faces[] = {{0, 1, 2}, {0, 1, 2, 3}, {1, 2, 3}};
+  const size_t nRepeats = 40000;
+  std::vector<std::vector<size_t>> expected;
+  for (size_t r = 0; r < nRepeats; r++) {
+    for (size_t k = 0; k < 3; k++) {
+      text += faceLines[k];
+      expected.push_back(faces[k]);
+    }
+  }
+  ASSERT_GT(text.size(), size_t(1) << 20);
+  EXPECT_EQ(parse(text, "obj").polygons, expected);
+  // A '#' inside a corner token is no comment: the token is not an index.
+  std::string message = parseError(text + "f 1 2 3#4\n", "obj", "c.obj");
+  EXPECT_NE(message.find("invalid vertex index '3#4'"), std::string::npos) << message;
+}
