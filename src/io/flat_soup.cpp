@@ -101,8 +101,7 @@ std::vector<size_t> mergeEqualPositions(std::vector<Vector3>& positions) {
 }
 
 void stripUnusedVertices(FlatSoup& soup) {
-  std::vector<char> used(soup.nVertices(), 0);
-  for (uint32_t v : soup.corners) used[v] = 1;
+  const std::vector<char> used = detail::referencedVertices(soup.polygons(), soup.nVertices());
   if (std::find(used.begin(), used.end(), 0) == used.end()) return; // the usual case: nothing to drop
   renumberCorners(soup, compactUsedVertices(soup.positions, used));
 }

@@ -54,6 +54,21 @@ void checkPolygon(size_t f, const Index* poly, size_t degree) {
 
 } // namespace
 
+template <typename Polygons>
+std::vector<char> referencedVertices(const Polygons& polygons, size_t nVertices) {
+  std::vector<char> used(nVertices, 0);
+  const size_t nF = polygons.size();
+  MESHQ_PARALLEL_FOR(nF)
+  for (size_t f = 0; f < nF; f++) {
+    const auto* poly = polygons.corners(f);
+    for (size_t i = 0, degree = polygons.degree(f); i < degree; i++) {
+#pragma omp atomic write
+      used[poly[i]] = 1;
+    }
+  }
+  return used;
+}
+
 // The checks run in parallel and only find the first problem, which is then diagnosed.
 template <typename Polygons>
 size_t validatePolygons(const Polygons& polygons) {
@@ -80,15 +95,7 @@ size_t validatePolygons(const Polygons& polygons) {
                              " distinct vertices, so some vertex below it is unreferenced");
   }
   const size_t nV = maxIndex + 1;
-  std::vector<char> used(nV, 0);
-  MESHQ_PARALLEL_FOR(nF)
-  for (size_t f = 0; f < nF; f++) {
-    const auto* poly = polygons.corners(f);
-    for (size_t i = 0, degree = polygons.degree(f); i < degree; i++) {
-#pragma omp atomic write
-      used[poly[i]] = 1;
-    }
-  }
+  const std::vector<char> used = referencedVertices(polygons, nV);
   size_t firstUnused = kNone;
 #pragma omp parallel for schedule(dynamic, kParallelChunk) reduction(min : firstUnused) \
     if (nV >= kMinParallelIterations)
@@ -102,6 +109,8 @@ size_t validatePolygons(const Polygons& polygons) {
   return nV;
 }
 
+template std::vector<char> referencedVertices(const NestedPolygons&, size_t);
+template std::vector<char> referencedVertices(const FlatPolygons&, size_t);
 template size_t validatePolygons(const NestedPolygons&);
 template size_t validatePolygons(const FlatPolygons&);
 

@@ -36,6 +36,11 @@ struct NestedPolygons {
   const size_t* corners(size_t f) const { return lists[f].data(); }
 };
 
+// used[v] = 1 for the vertices v < nVertices that some polygon references, 0 for the others (the
+// polygons reference no vertex beyond). Defined in polygon_source.cpp, like validatePolygons.
+template <typename Polygons>
+std::vector<char> referencedVertices(const Polygons& polygons, size_t nVertices);
+
 // Checks the polygons as every mesh constructor requires and returns the vertex count (max index
 // + 1): each face has at least 3 vertices and none twice, and every vertex below the maximum is
 // referenced. Throws std::runtime_error naming the first offending face or vertex, whatever the
