@@ -134,8 +134,7 @@ TEST(IoObj, ChunkedParseIsDeterministic) {
   EXPECT_NE(message.find("big.obj, line " + std::to_string(lines + 1) + ":"), std::string::npos) << message;
 }
 
-// The first pass counts every face's corners so that the parse writes them in place: comments,
-// blanks and CRLF on face lines count as the parser reads them, in every chunk of a large file.
+// Comments, blanks and CRLF on face lines, in every chunk of a large file.
 TEST(IoObj, FaceCornerCountsWithCommentsAndBlanks) {
   std::string text = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\n";
   const char* const faceLines[] = {"f 1 2 3 # 4 5 6\n", "f\t1  2\t3 4 \r\n", "  f 2 3 4 #\n"};

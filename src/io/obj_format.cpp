@@ -1,10 +1,11 @@
 // Wavefront OBJ reader and writer.
 //
 // Reading is parallel and deterministic. The buffer is cut into chunks at line boundaries; a first
-// pass counts, per chunk, its lines, its v / vt / vn / f records and its face corners; prefix sums
-// of those counts give every chunk its first line number and the global index of its first vertex,
-// UV, face and corner. A second pass parses every chunk straight into the final arrays (positions,
-// corners and face offsets). A relative (negative) index in
+// pass counts, per chunk, its lines and its v / vt / vn / f records; prefix sums of those counts
+// give every chunk its first line number and the global index of its first vertex, UV and face.
+// A second pass parses every chunk straight into the final arrays (positions and face degrees; the
+// corners of each chunk go to a buffer of its own, copied into place once the prefix sums of the
+// degrees give every chunk its first corner). A relative (negative) index in
 // a face resolves against the vertices read so far, i.e. the chunk's first vertex index plus the
 // vertices already read in the chunk, so the result never depends on the chunking. Each chunk
 // stops at its first error and the error of the earliest chunk is reported, which is the first
@@ -62,7 +63,7 @@ ObjRecord classify(std::string_view keyword) {
 }
 
 struct Counts {
-  size_t newlines = 0, v = 0, vt = 0, vn = 0, f = 0, corners = 0;
+  size_t newlines = 0, v = 0, vt = 0, vn = 0, f = 0;
 };
 
 // Whether the keyword at p (which ends at a blank, a newline or `end`) is exactly `word`.
@@ -71,23 +72,8 @@ inline bool keywordIs(const char* p, const char* end, const char* word, size_t l
          (size_t(end - p) == length || isSpace(p[length]));
 }
 
-// Counts the corner tokens of a face line from p (after its keyword) as the parser reads them:
-// runs of non-blank characters up to the newline or a token that starts with '#'. Returns where
-// the line ends (its newline, or `end`).
-const char* countFaceCorners(const char* p, const char* end, size_t& corners) {
-  while (true) {
-    while (p != end && isBlank(*p)) p++;
-    if (p == end || *p == '\n') return p;
-    if (*p == '#') break;
-    corners++;
-    while (p != end && !isSpace(*p)) p++;
-  }
-  const void* nl = std::memchr(p, '\n', size_t(end - p));
-  return nl ? static_cast<const char*>(nl) : end;
-}
-
-// Counts lines, v / vt / vn / f records and face corners. A record's keyword is what classify()
-// sees: the characters after leading blanks up to the next blank or newline.
+// Counts lines and v / vt / vn / f records. A record's keyword is what classify() sees: the
+// characters after leading blanks up to the next blank or newline.
 Counts countChunk(const char* p, const char* end) {
   Counts c;
   while (p != end) {
@@ -103,7 +89,6 @@ Counts countChunk(const char* p, const char* end) {
         }
       } else if (keywordIs(p, end, "f", 1)) {
         c.f++;
-        p = countFaceCorners(p + 1, end, c.corners);
       }
     }
     const void* nl = std::memchr(p, '\n', size_t(end - p));
@@ -142,25 +127,26 @@ struct Totals {
   size_t v, vt, vn;
 };
 
-// Where a chunk writes: the global index of its first vertex / UV / normal / face / corner.
+// Where a chunk writes: the global index of its first vertex / UV / normal / face.
 struct ChunkBase {
-  size_t line = 1, v = 0, vt = 0, vn = 0, f = 0, corner = 0;
+  size_t line = 1, v = 0, vt = 0, vn = 0, f = 0;
 };
 
-// What a chunk keeps aside: for the faces that have any UV, the face (global index) and one vt
-// index per corner (INVALID_IND where the corner has none), flattened.
+// What a chunk keeps aside: its corners (in face order), and for the faces that have any UV, the
+// face (global index) and one vt index per corner (INVALID_IND where the corner has none), flattened.
 struct ChunkOutput {
+  std::vector<uint32_t> corners;
   std::vector<size_t> uvFaces;
   std::vector<size_t> uvIndices;
 };
 
 class ChunkParser {
 public:
-  // Writes positions, corners and, in faceStart[f + 1], the end of face f's corners.
+  // Writes positions and, in faceStart[f + 1], the degree of face f.
   ChunkParser(TextScanner& scanner, const ChunkBase& base, const Totals& totals, FlatSoup& soup,
               std::vector<Vector2>& uvs, ChunkOutput& output)
       : sc_(scanner), totals_(totals), soup_(soup), uvs_(uvs), out_(output), nV_(base.v), nVT_(base.vt),
-        nVN_(base.vn), nF_(base.f), nC_(base.corner) {}
+        nVN_(base.vn), nF_(base.f) {}
 
   void run() {
     while (true) {
@@ -213,20 +199,20 @@ private:
 
   // f t1 t2 t3 ...  with tokens i, i/t, i/t/n, i//n (an empty t or n is allowed).
   void parseFace() {
-    const size_t first = nC_;
+    const size_t first = out_.corners.size();
     cornerUVs_.clear();
     bool anyUV = false;
     while (!sc_.atLineEnd(true)) {
       std::string_view tok = sc_.token();
       size_t fields[3] = {INVALID_IND, INVALID_IND, INVALID_IND};
       splitFaceToken(tok, fields);
-      soup_.corners[nC_++] = uint32_t(fields[0]); // < totals_.v <= kMaxFlatVertices
+      out_.corners.push_back(uint32_t(fields[0])); // < totals_.v <= kMaxFlatVertices
       cornerUVs_.push_back(fields[1]);
       anyUV = anyUV || fields[1] != INVALID_IND;
     }
-    const size_t degree = nC_ - first;
+    const size_t degree = out_.corners.size() - first;
     if (degree < 3) sc_.fail("face with " + std::to_string(degree) + " vertices (at least 3 are needed)");
-    soup_.faceStart[nF_ + 1] = nC_;
+    soup_.faceStart[nF_ + 1] = degree;
     if (anyUV) {
       out_.uvFaces.push_back(nF_);
       out_.uvIndices.insert(out_.uvIndices.end(), cornerUVs_.begin(), cornerUVs_.end());
@@ -284,9 +270,20 @@ private:
   FlatSoup& soup_;
   std::vector<Vector2>& uvs_;
   ChunkOutput& out_;
-  size_t nV_, nVT_, nVN_, nF_, nC_;
+  size_t nV_, nVT_, nVN_, nF_;
   std::vector<size_t> cornerUVs_;
 };
+
+// Turns the degrees in faceStart into offsets and moves every chunk's corners into place.
+void assembleCorners(const std::vector<ChunkBase>& bases, std::vector<ChunkOutput>& chunks, FlatSoup& soup) {
+  std::partial_sum(soup.faceStart.begin(), soup.faceStart.end(), soup.faceStart.begin());
+  soup.corners.resize(soup.faceStart.back());
+#pragma omp parallel for schedule(dynamic, 1) if (chunks.size() > 1)
+  for (long long c = 0; c < static_cast<long long>(chunks.size()); c++) {
+    std::copy(chunks[c].corners.begin(), chunks[c].corners.end(), soup.corners.begin() + soup.faceStart[bases[c].f]);
+    std::vector<uint32_t>().swap(chunks[c].corners);
+  }
+}
 
 // Per-corner UVs, once all vt records are known and the corners are in place.
 void assembleUVs(const std::vector<ChunkOutput>& chunks, const std::vector<Vector2>& uvs, FlatSoup& soup) {
@@ -328,14 +325,12 @@ void readObj(const char* data, size_t size, const std::string& source, FlatSoup&
     bases[c].vt = bases[c - 1].vt + counts[c - 1].vt;
     bases[c].vn = bases[c - 1].vn + counts[c - 1].vn;
     bases[c].f = bases[c - 1].f + counts[c - 1].f;
-    bases[c].corner = bases[c - 1].corner + counts[c - 1].corners;
   }
   const Totals totals{bases.back().v + counts.back().v, bases.back().vt + counts.back().vt,
                       bases.back().vn + counts.back().vn};
   checkFlatVertexCount(totals.v, source);
   out.positions.resize(totals.v);
   out.faceStart.assign(bases.back().f + counts.back().f + 1, 0);
-  out.corners.resize(bases.back().corner + counts.back().corners);
   std::vector<Vector2> uvs(totals.vt);
 
   // Pass 2: parse every chunk into place; keep each chunk's first error.
@@ -357,6 +352,7 @@ void readObj(const char* data, size_t size, const std::string& source, FlatSoup&
     }
   }
   if (totals.v == 0) throwFileError(source, "no vertices ('v' records) found; this is not an OBJ mesh");
+  assembleCorners(bases, chunks, out);
   assembleUVs(chunks, uvs, out);
 }
 
