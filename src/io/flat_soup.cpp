@@ -3,6 +3,7 @@
 #include "io/flat_soup.h"
 
 #include "io/text_scanner.h"
+#include "mesh/fresh_arrays.h"
 #include "utilities/parallel_for.h"
 
 #include <algorithm>
@@ -24,8 +25,8 @@ void toSimplePolygonMesh(FlatSoup&& soup, SimplePolygonMesh& out) {
   const bool withUVs = !soup.cornerUVs.empty();
   out.clear();
   out.vertexCoordinates = std::move(soup.positions);
-  out.polygons.resize(nF);
-  if (withUVs) out.paramCoordinates.resize(nF);
+  fillFresh(out.polygons, nF);
+  if (withUVs) fillFresh(out.paramCoordinates, nF);
   // One allocation per face, made by the thread that fills it (each face is written once).
   MESHQ_PARALLEL_FOR(nF)
   for (size_t f = 0; f < nF; f++) {
