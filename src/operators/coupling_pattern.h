@@ -99,7 +99,6 @@ void fillCoupledColumn(size_t c, const uint64_t* first, const uint64_t* last, Co
 template <typename T, typename EndsF, typename ContributionF>
 void assembleCoupledMatrix(size_t n, size_t nCouplings, EndsF ends, ContributionF contribution,
                            Eigen::SparseMatrix<T>& matrix) {
-  using StorageIndex = Eigen::SparseMatrix<double>::StorageIndex;
   if (n >= (uint64_t(1) << 31) || 2 * nCouplings >= (uint64_t(1) << 32)) {
     throw std::runtime_error("sparse operator: the mesh is too large for Eigen's 32-bit indices");
   }
