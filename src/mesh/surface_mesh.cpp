@@ -12,6 +12,7 @@
 #include "utilities/parallel_for.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <iostream>
 #include <numeric>
 #include <sstream>
@@ -51,11 +52,12 @@ namespace {
 
 // A corner seen from its vertex v: the halfedge leaving v and the one arriving at v in its face,
 // with their other endpoints. Recorded per vertex, so that the vertex's lists and edges are built
-// from consecutive memory.
+// from consecutive memory; 32-bit indices halve the records (72 MB on a 1.5M-face mesh).
 struct CornerRecord {
-  size_t out, outTip;
-  size_t in, inTail;
+  uint32_t out, outTip;
+  uint32_t in, inTail;
 };
+constexpr size_t kMaxRecordIndex = UINT32_MAX;
 
 // Links map(*first), ..., map(*(last - 1)) into a circular list through next[]: each points to the
 // following one, the last back to the first.
@@ -127,6 +129,10 @@ void SurfaceMesh::buildGeneral(const Polygons& polygons) {
   // Halfedges face by face, side by side: the halfedge of side s of face f is fHalfedge(f) + s.
   const detail::BlockScan faceStart(nF, [&](size_t f) { return polygons.degree(f); });
   const size_t nH = faceStart.total();
+  if (nH > kMaxRecordIndex || nV > kMaxRecordIndex) {
+    throw std::runtime_error("SurfaceMesh: " + std::to_string(nH) + " halfedges and " + std::to_string(nV) +
+                             " vertices; at most 4294967295 of each are supported");
+  }
   fillConcurrently(nH >= kMinParallelIterations,
                    {[&] { fillFresh(heNextArr, nH); }, [&] { fillFresh(heVertexArr, nH); },
                     [&] { fillFresh(heFaceArr, nH); }, [&] { fillFresh(heVertOutNextArr, nH); },
@@ -151,7 +157,7 @@ void SurfaceMesh::buildGeneral(const Polygons& polygons) {
   auto cornerAtTail = [&](size_t he) {
     const size_t f = heFaceArr[he];
     const size_t in = he != fHalfedgeArr[f] ? he - 1 : (f + 1 < nF ? fHalfedgeArr[f + 1] : nH) - 1;
-    return CornerRecord{he, heVertexArr[heNextArr[he]], in, heVertexArr[in]};
+    return CornerRecord{uint32_t(he), uint32_t(heVertexArr[heNextArr[he]]), uint32_t(in), uint32_t(heVertexArr[in])};
   };
   const detail::Groups<CornerRecord> corners =
       detail::groupItemsByKey(nH, nV, [&](size_t he) { return heVertexArr[he]; }, cornerAtTail);
