@@ -6,6 +6,7 @@
 #include "operators/diagonal_matrices.h"
 #include "operators/edge_walks.h"
 
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -22,7 +23,25 @@ void assembleOnCorners(const MeshView& m, ContributionF contribution, Eigen::Spa
     size_t hA = m.heNext[h];
     return std::make_pair(m.edge(hA), m.edge(m.heNext[hA]));
   };
-  assembleCoupledMatrix<T>(m.nEdges, m.nHalfedges, ends, contribution, matrix);
+  if (!m.implicitTwin) {
+    assembleCoupledMatrix<T>(m.nEdges, m.nHalfedges, ends, contribution, matrix);
+    return;
+  }
+  if (2 * m.nHalfedges >= (uint64_t(1) << 32)) {
+    throw std::runtime_error("sparse operator: the mesh is too large for 32-bit incidences");
+  }
+  // Manifold: in the face of each interior halfedge g of edge e, with n1 = g.next() and
+  // n2 = n1.next(), e is end a of coupling n2 (other end e(n1)) and end b of coupling n1 (other
+  // end e(n2)).
+  auto keysOf = [&](size_t e, auto push) {
+    for (size_t g : {2 * e, 2 * e + 1}) {
+      if (!m.isInterior(g)) continue;
+      const size_t n1 = m.heNext[g], n2 = m.heNext[n1];
+      push((uint64_t(n1 >> 1) << 32) | (2 * n2));
+      push((uint64_t(n2 >> 1) << 32) | (2 * n1 + 1));
+    }
+  };
+  assembleCoupledMatrixByColumn<T>(m.nEdges, keysOf, contribution, matrix);
 }
 } // namespace
 
