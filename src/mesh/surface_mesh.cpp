@@ -10,6 +10,7 @@
 #include "mesh/polygon_source.h"
 #include "mesh/vertex_boundary_flags.h"
 #include "utilities/parallel_for.h"
+#include "utilities/short_sort.h"
 
 #include <algorithm>
 #include <cstdint>
@@ -74,21 +75,6 @@ struct EdgeSide {
   bool operator<(const EdgeSide& o) const { return high != o.high ? high < o.high : he < o.he; }
 };
 
-// Sorts a vertex's edge sides: usually a handful, for which an insertion sort is fastest.
-void sortEdgeSides(EdgeSide* first, EdgeSide* last) {
-  constexpr ptrdiff_t kInsertionSortMax = 16;
-  if (last - first > kInsertionSortMax) {
-    std::sort(first, last);
-    return;
-  }
-  for (EdgeSide* it = first + 1; it < last; ++it) {
-    const EdgeSide side = *it;
-    EdgeSide* hole = it;
-    for (; hole != first && side < *(hole - 1); --hole) *hole = *(hole - 1);
-    *hole = side;
-  }
-}
-
 // Writes the halfedges between v and higher vertices, from v's corners, to `sides` (room for two
 // per corner), sorted; returns the end of what it wrote.
 EdgeSide* collectEdgeSides(size_t v, const CornerRecord* first, const CornerRecord* last, EdgeSide* sides) {
@@ -97,7 +83,7 @@ EdgeSide* collectEdgeSides(size_t v, const CornerRecord* first, const CornerReco
     if (c->outTip > v) *end++ = {c->outTip, c->out, true};
     if (c->inTail > v) *end++ = {c->inTail, c->in, false};
   }
-  sortEdgeSides(sides, end);
+  sortShort(sides, end);
   return end;
 }
 

@@ -2,6 +2,7 @@
 
 #include "operators/coupling_pattern.h"
 #include "utilities/parallel_for.h"
+#include "utilities/short_sort.h"
 
 #include <algorithm>
 #include <limits>
@@ -28,7 +29,7 @@ void finishCouplingColumns(CouplingColumns& columns) {
   MESHQ_PARALLEL_FOR(n)
   for (size_t c = 0; c < n; c++) {
     uint64_t *first = columns.keys.get() + columns.start[c], *last = columns.keys.get() + columns.start[c + 1];
-    std::sort(first, last);
+    sortShort(first, last);
     columns.outer[c + 1] = static_cast<Eigen::SparseMatrix<double>::StorageIndex>(coupledColumnSize(c, first, last)); // size for now
   }
   columns.outer[0] = 0;

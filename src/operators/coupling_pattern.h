@@ -19,6 +19,7 @@
 #include "operators/sparse_storage.h"
 #include "utilities/fresh_buffer.h"
 #include "utilities/parallel_for.h"
+#include "utilities/short_sort.h"
 
 #include <Eigen/SparseCore>
 
@@ -153,7 +154,7 @@ MESHQ_OMP_FOR_CHUNKS
       for (long long c = 0; c < static_cast<long long>(n); c++) {
         keys.clear();
         keysOf(static_cast<size_t>(c), [&](uint64_t key) { keys.push(key); });
-        std::sort(keys.data(), keys.data() + keys.size());
+        sortShort(keys.data(), keys.data() + keys.size());
         use(static_cast<size_t>(c), keys.data(), keys.data() + keys.size());
       }
     }
