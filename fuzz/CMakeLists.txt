@@ -8,6 +8,12 @@ endif()
 file(GLOB MESHQ_FUZZ_IO_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/io/*.cpp)
 # meshio.cpp builds SurfaceMesh objects; the fuzzers exercise the parsers only.
 list(FILTER MESHQ_FUZZ_IO_SOURCES EXCLUDE REGEX "/meshio\\.cpp$")
+# What the readers use outside src/io: fresh (pooled, huge-page advised) buffers and the
+# polygon-soup checks shared with mesh construction.
+list(APPEND MESHQ_FUZZ_IO_SOURCES
+  ${PROJECT_SOURCE_DIR}/src/utilities/fresh_buffer.cpp
+  ${PROJECT_SOURCE_DIR}/src/utilities/memory_advice.cpp
+  ${PROJECT_SOURCE_DIR}/src/mesh/polygon_source.cpp)
 
 set(MESHQ_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
 add_library(meshq_io_fuzz STATIC ${MESHQ_FUZZ_IO_SOURCES})
