@@ -56,6 +56,13 @@ void finishCouplingColumns(CouplingColumns& columns);
 // the total exceeds Eigen's 32-bit indices.
 void columnSizesToStarts(Eigen::SparseMatrix<double>::StorageIndex* outer, size_t n);
 
+// Throws unless n columns fit Eigen's 32-bit indices and every incidence 2k + side a key's low 32 bits.
+inline void checkCouplingCounts(size_t n, size_t nCouplings) {
+  if (n >= (uint64_t(1) << 31) || 2 * nCouplings >= (uint64_t(1) << 32)) {
+    throw std::runtime_error("sparse operator: the mesh is too large for Eigen's 32-bit indices");
+  }
+}
+
 // The stored entries of column c whose sorted keys are [first, last): its distinct rows, diagonal included.
 size_t coupledColumnSize(size_t c, const uint64_t* first, const uint64_t* last);
 
@@ -100,9 +107,7 @@ void fillCoupledColumn(size_t c, const uint64_t* first, const uint64_t* last, Co
 template <typename T, typename EndsF, typename ContributionF>
 void assembleCoupledMatrix(size_t n, size_t nCouplings, EndsF ends, ContributionF contribution,
                            Eigen::SparseMatrix<T>& matrix) {
-  if (n >= (uint64_t(1) << 31) || 2 * nCouplings >= (uint64_t(1) << 32)) {
-    throw std::runtime_error("sparse operator: the mesh is too large for Eigen's 32-bit indices");
-  }
+  checkCouplingCounts(n, nCouplings);
 
   // Bucket the incidences by column (counting sort, couplings in increasing order).
   CouplingColumns columns;
@@ -139,12 +144,13 @@ void assembleCoupledMatrix(size_t n, size_t nCouplings, EndsF ends, Contribution
 }
 
 // The same matrix when each column can list its own incidences: keysOf(c, push) calls push(key)
-// for each of column c's keys (as above, in any order). Two parallel passes over the columns (sizes,
-// then entries) replace the serial counting sort.
+// for each of column c's keys (as above, in any order; couplings k < nCouplings). Two parallel passes
+// over the columns (sizes, then entries) replace the serial counting sort.
 template <typename T, typename KeysF, typename ContributionF>
-void assembleCoupledMatrixByColumn(size_t n, KeysF keysOf, ContributionF contribution, Eigen::SparseMatrix<T>& matrix) {
+void assembleCoupledMatrixByColumn(size_t n, size_t nCouplings, KeysF keysOf, ContributionF contribution,
+                                   Eigen::SparseMatrix<T>& matrix) {
   using StorageIndex = Eigen::SparseMatrix<double>::StorageIndex;
-  if (n >= (uint64_t(1) << 31)) throw std::runtime_error("sparse operator: the mesh is too large for Eigen's 32-bit indices");
+  checkCouplingCounts(n, nCouplings);
   // Calls use(c, first, last) with column c's sorted keys, for every column, in parallel.
   auto forEachSortedColumn = [&](auto use) {
 #pragma omp parallel if (n >= kMinParallelIterations)

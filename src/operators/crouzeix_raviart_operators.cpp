@@ -6,7 +6,6 @@
 #include "operators/diagonal_matrices.h"
 #include "operators/edge_walks.h"
 
-#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -27,9 +26,6 @@ void assembleOnCorners(const MeshView& m, ContributionF contribution, Eigen::Spa
     assembleCoupledMatrix<T>(m.nEdges, m.nHalfedges, ends, contribution, matrix);
     return;
   }
-  if (2 * m.nHalfedges >= (uint64_t(1) << 32)) {
-    throw std::runtime_error("sparse operator: the mesh is too large for 32-bit incidences");
-  }
   // Manifold: in the face of each interior halfedge g of edge e, with n1 = g.next() and
   // n2 = n1.next(), e is end a of coupling n2 (other end e(n1)) and end b of coupling n1 (other
   // end e(n2)).
@@ -41,7 +37,7 @@ void assembleOnCorners(const MeshView& m, ContributionF contribution, Eigen::Spa
       push((uint64_t(n2 >> 1) << 32) | (2 * n1 + 1));
     }
   };
-  assembleCoupledMatrixByColumn<T>(m.nEdges, keysOf, contribution, matrix);
+  assembleCoupledMatrixByColumn<T>(m.nEdges, m.nHalfedges, keysOf, contribution, matrix);
 }
 } // namespace
 

@@ -5,7 +5,6 @@
 #include "operators/coupling_pattern.h"
 #include "operators/edge_walks.h"
 
-#include <stdexcept>
 #include <utility>
 
 namespace geometrycentral {
@@ -30,9 +29,6 @@ void assembleFaceConnectionLaplacian(const MeshView& m, const Vector2* transport
     assembleCoupledMatrix<Complex>(m.nFaces, m.nEdges, ends, contribution, L);
     return;
   }
-  if (m.nHalfedges >= (uint64_t(1) << 32)) {
-    throw std::runtime_error("faceConnectionLaplacian: the mesh is too large for 32-bit incidences");
-  }
   // Manifold: face f meets coupling e = h / 2 at each side h whose twin is interior, as side 0 when
   // h = 2e is e.halfedge(), so its incidence 2e + side is h itself.
   auto keysOf = [&](size_t f, auto push) {
@@ -44,7 +40,7 @@ void assembleFaceConnectionLaplacian(const MeshView& m, const Vector2* transport
       h = m.heNext[h];
     } while (h != first);
   };
-  assembleCoupledMatrixByColumn<Complex>(m.nFaces, keysOf, contribution, L);
+  assembleCoupledMatrixByColumn<Complex>(m.nFaces, m.nEdges, keysOf, contribution, L);
 }
 
 } // namespace surface
