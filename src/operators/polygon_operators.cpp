@@ -149,7 +149,6 @@ void EmbeddedGeometryInterface::computePolygonDECOperators() {
   vertexPositionsQ.ensureHave();
   faceNormalsQ.ensureHave();
   faceAreasQ.ensureHave();
-  polygonCornersQ.ensureHave();
   const MeshView m(mesh);
   const PolygonCorners& corners = *polygonCorners;
 
