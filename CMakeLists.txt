@@ -32,6 +32,20 @@ target_include_directories(meshq
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(meshq PUBLIC Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX)
+# glibc's vector math library (libmvec, part of libc6-dev on x86-64) evaluates atan2, atan, sin and
+# cos several lanes at a time: src/utilities/vector_math.h. Without it the scalar functions are used.
+include(CheckCXXSourceCompiles)
+set(CMAKE_REQUIRED_LIBRARIES mvec)
+check_cxx_source_compiles([[
+#include <immintrin.h>
+extern "C" __m128d _ZGVbN2vv_atan2(__m128d, __m128d);
+int main() { __m128d v = _ZGVbN2vv_atan2(_mm_set1_pd(1.), _mm_set1_pd(1.)); return _mm_cvtsd_f64(v) > 0. ? 0 : 1; }
+]] MESHQ_HAVE_LIBMVEC)
+unset(CMAKE_REQUIRED_LIBRARIES)
+if(MESHQ_HAVE_LIBMVEC)
+  target_compile_definitions(meshq PRIVATE MESHQ_HAVE_LIBMVEC)
+  target_link_libraries(meshq PUBLIC mvec)
+endif()
 target_compile_options(meshq PRIVATE -Wall -Wextra)
 set_target_properties(meshq PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

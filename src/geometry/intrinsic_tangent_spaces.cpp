@@ -35,7 +35,9 @@ void IntrinsicGeometryInterface::computeTransportVectorsAcrossHalfedge() {
 void IntrinsicGeometryInterface::computeHalfedgeVectorsInVertex() {
   edgeLengthsQ.ensureHave();
   cornerScaledAnglesQ.ensureHave();
-  halfedgeVectorsInVertex = HalfedgeData<Vector2>(mesh, Vector2::undefined());
+  // On a manifold mesh every halfedge is in its tail's fan and gets written.
+  halfedgeVectorsInVertex = mesh.usesImplicitTwin() ? HalfedgeData<Vector2>(mesh, HalfedgeData<Vector2>::Uninitialized{})
+                                                     : HalfedgeData<Vector2>(mesh, Vector2::undefined());
   halfedgeVectorsInVertexFromScaledAngles(MeshView(mesh), edgeLengths.raw().data(), cornerScaledAngles.raw().data(),
                                           halfedgeVectorsInVertex.raw().data());
 }

@@ -22,15 +22,18 @@ struct TriangleCorners {
   size_t vertex[3];
 };
 
-// Calls body(f, corners) once per face; m must have only triangles (m.allTriangles).
-template <typename BodyF>
-void forEachTriangle(const MeshView& m, BodyF body) {
-  constexpr size_t kBlock = 256;
-  const size_t nBlocks = (m.nFaces + kBlock - 1) / kBlock;
-  MESHQ_PARALLEL_FOR_BLOCKS(m.nFaces, kBlock)
+// Faces are gathered and handed out in blocks of kTriangleBlock consecutive faces.
+constexpr size_t kTriangleBlock = 256;
+
+// Calls blockBody(first, count, corners) once per block of faces [first, first + count),
+// corners[i] being face first + i's; m must have only triangles (m.allTriangles).
+template <typename BlockBodyF>
+void forEachTriangleBlock(const MeshView& m, BlockBodyF blockBody) {
+  const size_t nBlocks = (m.nFaces + kTriangleBlock - 1) / kTriangleBlock;
+  MESHQ_PARALLEL_FOR_BLOCKS(m.nFaces, kTriangleBlock)
   for (size_t b = 0; b < nBlocks; b++) {
-    const size_t begin = b * kBlock, end = std::min(m.nFaces, begin + kBlock);
-    TriangleCorners block[kBlock];
+    const size_t begin = b * kTriangleBlock, end = std::min(m.nFaces, begin + kTriangleBlock);
+    TriangleCorners block[kTriangleBlock];
     for (size_t f = begin; f < end; f++) {
       TriangleCorners& c = block[f - begin];
       c.halfedge[0] = m.fHalfedge[f];
@@ -40,8 +43,16 @@ void forEachTriangle(const MeshView& m, BodyF body) {
       c.vertex[1] = m.tail(c.halfedge[1]);
       c.vertex[2] = m.tip(c.halfedge[1]); // beside vertex[1] in memory on a manifold mesh
     }
-    for (size_t f = begin; f < end; f++) body(f, block[f - begin]);
+    blockBody(begin, end - begin, static_cast<const TriangleCorners*>(block));
   }
+}
+
+// Calls body(f, corners) once per face; m must have only triangles (m.allTriangles).
+template <typename BodyF>
+void forEachTriangle(const MeshView& m, BodyF body) {
+  forEachTriangleBlock(m, [&](size_t first, size_t count, const TriangleCorners* block) {
+    for (size_t i = 0; i < count; i++) body(first + i, block[i]);
+  });
 }
 
 } // namespace surface

@@ -1,21 +1,32 @@
 #include "geometry/kernels/dihedral_angles.h"
 #include "utilities/parallel_for.h"
 
+#include <algorithm>
+
 namespace geometrycentral {
 namespace surface {
 
 void dihedralAnglesFromFaceNormals(const MeshView& m, const Vector3* positions, const Vector3* faceNormals,
                                    double* dihedralAngles) {
-  MESHQ_PARALLEL_FOR(m.nEdges)
-  for (size_t e = 0; e < m.nEdges; e++) {
-    const size_t partner = dihedralPartnerHalfedge(m, e);
-    if (partner == INVALID_IND) {
-      dihedralAngles[e] = 0.;
-      continue;
+  // A block's atan2 arguments first, then their atan2 in one call, straight into the output.
+  constexpr size_t kBlock = 256;
+  const size_t nBlocks = (m.nEdges + kBlock - 1) / kBlock;
+  MESHQ_PARALLEL_FOR_BLOCKS(m.nEdges, kBlock)
+  for (size_t b = 0; b < nBlocks; b++) {
+    const size_t begin = b * kBlock, end = std::min(m.nEdges, begin + kBlock);
+    double cosine[kBlock];
+    for (size_t e = begin; e < end; e++) {
+      const size_t partner = dihedralPartnerHalfedge(m, e);
+      DihedralAngleTerms t{0., 1.};
+      if (partner != INVALID_IND) {
+        const size_t h = m.edgeHalfedge(e);
+        t = dihedralAngleTermsBetween(faceNormals[m.heFace[h]], faceNormals[m.heFace[partner]], positions[m.tail(h)],
+                                      positions[m.tip(h)]);
+      }
+      dihedralAngles[e] = t.sine;
+      cosine[e - begin] = t.cosine;
     }
-    const size_t h = m.edgeHalfedge(e);
-    dihedralAngles[e] = dihedralAngleBetween(faceNormals[m.heFace[h]], faceNormals[m.heFace[partner]],
-                                             positions[m.tail(h)], positions[m.tip(h)]);
+    atan2Array(dihedralAngles + begin, cosine, dihedralAngles + begin, end - begin);
   }
 }
 

@@ -3,6 +3,7 @@
 
 #include "mesh/mesh_view.h"
 #include "geometrycentral/utilities/vector3.h"
+#include "utilities/vector_math.h"
 
 #include <cmath>
 
@@ -23,11 +24,21 @@ inline size_t dihedralPartnerHalfedge(const MeshView& m, size_t e) {
 // normal, N2 the other face's: the signed turning angle, positive on convex edges (0 on flat
 // ones, ±π on folded ones). Defined as 0 when it cannot be measured: a degenerate face (no
 // normal) or a zero-length edge.
-inline double dihedralAngleBetween(const Vector3& n1, const Vector3& n2, const Vector3& pTail, const Vector3& pTip) {
+// The arguments are computed apart so that kernels can take the atan2 of a whole block at once
+// (vector_math.h); an angle defined as 0 gets atan2(0, 1) = 0.
+struct DihedralAngleTerms {
+  double sine, cosine;
+};
+inline DihedralAngleTerms dihedralAngleTermsBetween(const Vector3& n1, const Vector3& n2, const Vector3& pTail,
+                                                    const Vector3& pTip) {
   const Vector3 d = pTip - pTail;
-  if (!n1.isFinite() || !n2.isFinite() || !(d.norm2() > 0.)) return 0.;
+  if (!n1.isFinite() || !n2.isFinite() || !(d.norm2() > 0.)) return {0., 1.};
   const Vector3 t = unit(d);
-  return std::atan2(dot(t, cross(n1, n2)), dot(n1, n2));
+  return {dot(t, cross(n1, n2)), dot(n1, n2)};
+}
+inline double dihedralAngleBetween(const Vector3& n1, const Vector3& n2, const Vector3& pTail, const Vector3& pTip) {
+  const DihedralAngleTerms t = dihedralAngleTermsBetween(n1, n2, pTail, pTip);
+  return atan2One(t.sine, t.cosine);
 }
 
 // Array indexed by raw edge index.

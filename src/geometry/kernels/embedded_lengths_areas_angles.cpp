@@ -17,11 +17,23 @@ void faceAreasFromPositions(const MeshView& m, const Vector3* positions, double*
 
 void cornerAnglesFromPositions(const MeshView& m, const Vector3* positions, double* cornerAngles) {
   if (m.allTriangles) {
-    forEachTriangle(m, [&](size_t, const TriangleCorners& c) {
-      const Vector3 &p0 = positions[c.vertex[0]], &p1 = positions[c.vertex[1]], &p2 = positions[c.vertex[2]];
-      cornerAngles[c.halfedge[0]] = cornerAngleBetween(p2, p0, p1);
-      cornerAngles[c.halfedge[1]] = cornerAngleBetween(p0, p1, p2);
-      cornerAngles[c.halfedge[2]] = cornerAngleBetween(p1, p2, p0);
+    // A block's atan2 arguments first, then their atan2 in one call.
+    forEachTriangleBlock(m, [&](size_t, size_t nInBlock, const TriangleCorners* block) {
+      double sine[3 * kTriangleBlock], cosine[3 * kTriangleBlock];
+      for (size_t i = 0; i < nInBlock; i++) {
+        const TriangleCorners& c = block[i];
+        const Vector3 &p0 = positions[c.vertex[0]], &p1 = positions[c.vertex[1]], &p2 = positions[c.vertex[2]];
+        const CornerAngleTerms t[3] = {cornerAngleTermsBetween(p2, p0, p1), cornerAngleTermsBetween(p0, p1, p2),
+                                       cornerAngleTermsBetween(p1, p2, p0)};
+        for (int k = 0; k < 3; k++) {
+          sine[3 * i + k] = t[k].sine;
+          cosine[3 * i + k] = t[k].cosine;
+        }
+      }
+      atan2Array(sine, cosine, sine, 3 * nInBlock);
+      for (size_t i = 0; i < nInBlock; i++) {
+        for (int k = 0; k < 3; k++) cornerAngles[block[i].halfedge[k]] = sine[3 * i + k];
+      }
     });
     return;
   }

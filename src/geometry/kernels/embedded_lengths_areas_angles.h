@@ -5,6 +5,7 @@
 
 #include "mesh/mesh_view.h"
 #include "geometrycentral/utilities/vector3.h"
+#include "utilities/vector_math.h"
 
 #include <cmath>
 
@@ -34,10 +35,18 @@ inline double faceAreaAt(const MeshView& m, const Vector3* p, size_t f) {
 
 // The interior angle θ ∈ [0, π] at pCorner between the sides towards pPrev and pNext, as
 // atan2(|u × v|, u · v): accurate for needle and nearly flat corners, where the acos of a
-// clamped dot product loses half the digits. A zero-length side gives 0.
-inline double cornerAngleBetween(const Vector3& pPrev, const Vector3& pCorner, const Vector3& pNext) {
+// clamped dot product loses half the digits. A zero-length side gives 0. The two arguments are
+// computed apart so that kernels can take the atan2 of a whole block at once (vector_math.h).
+struct CornerAngleTerms {
+  double sine, cosine; // |u × v| and u · v, both scaled by |u| |v|
+};
+inline CornerAngleTerms cornerAngleTermsBetween(const Vector3& pPrev, const Vector3& pCorner, const Vector3& pNext) {
   Vector3 u = pNext - pCorner, v = pPrev - pCorner;
-  return std::atan2(norm(cross(u, v)), dot(u, v));
+  return {norm(cross(u, v)), dot(u, v)};
+}
+inline double cornerAngleBetween(const Vector3& pPrev, const Vector3& pCorner, const Vector3& pNext) {
+  const CornerAngleTerms t = cornerAngleTermsBetween(pPrev, pCorner, pNext);
+  return atan2One(t.sine, t.cosine);
 }
 
 // Fills the arrays indexed by raw edge / face / corner (= halfedge) index.

@@ -1,6 +1,8 @@
 #include "geometry/kernels/vertex_tangent_spaces.h"
 #include "utilities/parallel_for.h"
+#include "utilities/vector_math.h"
 
+#include <algorithm>
 #include <vector>
 
 namespace geometrycentral {
@@ -70,27 +72,53 @@ bool hasOrientedFan(const MeshView& m, size_t v, size_t cornerCount) {
   return visited == cornerCount;
 }
 
+// Halfedge vectors r · e^{iφ} waiting for their sines and cosines, which are computed a batch at a
+// time (vector_math.h). Holds one thread's pending writes; flush() before it goes out of scope.
+class PolarWrites {
+public:
+  explicit PolarWrites(Vector2* out) : out(out) {}
+  void add(size_t h, double angle, double radius) {
+    halfedge[count] = h;
+    angles[count] = angle;
+    radii[count] = radius;
+    if (++count == kCapacity) flush();
+  }
+  void flush() {
+    double sines[kCapacity], cosines[kCapacity];
+    sinCosArray(angles, sines, cosines, count);
+    for (size_t i = 0; i < count; i++) out[halfedge[i]] = Vector2{cosines[i], sines[i]} * radii[i];
+    count = 0;
+  }
+
+private:
+  static constexpr size_t kCapacity = 512;
+  Vector2* out;
+  size_t count = 0;
+  size_t halfedge[kCapacity];
+  double angles[kCapacity], radii[kCapacity];
+};
+
 // Writes the polar frame of v's (valid) fan: φ = 0 at v.halfedge(), +θ̃ per corner left behind
 // counter-clockwise, −θ̃ per corner entered clockwise.
 void writeVertexFrame(const MeshView& m, size_t v, const double* edgeLength, const double* scaledAngle,
-                      Vector2* halfedgeVector) {
+                      PolarWrites& writes) {
   size_t first = m.vHalfedge[v];
   double angle = 0.;
   size_t h = first, next = first;
   for (;;) {
-    halfedgeVector[h] = Vector2::fromAngle(angle) * edgeLength[m.edge(h)];
+    writes.add(h, angle, edgeLength[m.edge(h)]);
     angle += scaledAngle[h];
     if (stepCounterClockwise(m, h, next) != FanStep::Next) break;
     if (next == first) return; // closed fan
     h = next;
   }
-  if (m.implicitTwin) halfedgeVector[next] = Vector2::fromAngle(angle) * edgeLength[m.edge(next)]; // exterior
+  if (m.implicitTwin) writes.add(next, angle, edgeLength[m.edge(next)]); // exterior
 
   angle = 0.;
   h = first;
   while (stepClockwise(m, h, next) == FanStep::Next) {
     angle -= scaledAngle[next];
-    halfedgeVector[next] = Vector2::fromAngle(angle) * edgeLength[m.edge(next)];
+    writes.add(next, angle, edgeLength[m.edge(next)]);
     h = next;
   }
 }
@@ -108,11 +136,15 @@ void halfedgeVectorsInVertexFromScaledAngles(const MeshView& m, const double* ed
   }
 
   // Each vertex writes only its own outgoing halfedges.
-  MESHQ_PARALLEL_FOR(m.nVertices)
-  for (size_t v = 0; v < m.nVertices; v++) {
-    if (m.implicitTwin || hasOrientedFan(m, v, cornerCount[v])) {
-      writeVertexFrame(m, v, edgeLength, scaledAngle, halfedgeVector);
+  constexpr size_t kBlock = 256;
+  const size_t nBlocks = (m.nVertices + kBlock - 1) / kBlock;
+  MESHQ_PARALLEL_FOR_BLOCKS(m.nVertices, kBlock)
+  for (size_t b = 0; b < nBlocks; b++) {
+    PolarWrites writes(halfedgeVector);
+    for (size_t v = b * kBlock; v < std::min(m.nVertices, (b + 1) * kBlock); v++) {
+      if (m.implicitTwin || hasOrientedFan(m, v, cornerCount[v])) writeVertexFrame(m, v, edgeLength, scaledAngle, writes);
     }
+    writes.flush();
   }
 }
 
