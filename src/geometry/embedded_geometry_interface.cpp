@@ -106,7 +106,7 @@ void EmbeddedGeometryInterface::computeVertexDualMeanCurvatureNormals() {
   requireTriangular(view, "vertexDualMeanCurvatureNormals");
   edgeCotanWeightsQ.ensureHave();
   vertexPositionsQ.ensureHave();
-  vertexDualMeanCurvatureNormals = VertexData<Vector3>(mesh);
+  vertexDualMeanCurvatureNormals = VertexData<Vector3>(mesh, VertexData<Vector3>::Uninitialized{});
   meanCurvatureNormalsFromCotanWeights(view, vertexPositions.raw().data(), edgeCotanWeights.raw().data(),
                                        vertexDualMeanCurvatureNormals.raw().data());
 }

@@ -15,7 +15,7 @@ ExtrinsicGeometryInterface::ExtrinsicGeometryInterface(SurfaceMesh& mesh_) : Int
 void ExtrinsicGeometryInterface::computeVertexMeanCurvatures() {
   edgeLengthsQ.ensureHave();
   edgeDihedralAnglesQ.ensureHave();
-  vertexMeanCurvatures = VertexData<double>(mesh);
+  vertexMeanCurvatures = VertexData<double>(mesh, VertexData<double>::Uninitialized{});
   meanCurvaturesFromDihedralAngles(MeshView(mesh), edgeLengths.raw().data(), edgeDihedralAngles.raw().data(),
                                    vertexMeanCurvatures.raw().data());
 }

@@ -10,9 +10,9 @@
 #include "geometry/quantity_checks.h"
 #include "mesh/mesh_view.h"
 #include "mesh/vertex_boundary_flags.h"
+#include "utilities/block_sum.h"
 
 #include <cmath>
-#include <numeric>
 
 namespace geometrycentral {
 namespace surface {
@@ -32,7 +32,7 @@ void IntrinsicGeometryInterface::computeFaceAreas() {
 
 void IntrinsicGeometryInterface::computeVertexDualAreas() {
   faceAreasQ.ensureHave();
-  vertexDualAreas = VertexData<double>(mesh);
+  vertexDualAreas = VertexData<double>(mesh, VertexData<double>::Uninitialized{});
   vertexDualAreasFromFaceAreas(MeshView(mesh), faceAreas.raw().data(), vertexDualAreas.raw().data());
 }
 
@@ -46,7 +46,7 @@ void IntrinsicGeometryInterface::computeCornerAngles() {
 
 void IntrinsicGeometryInterface::computeVertexAngleSums() {
   cornerAnglesQ.ensureHave();
-  vertexAngleSums = VertexData<double>(mesh);
+  vertexAngleSums = VertexData<double>(mesh, VertexData<double>::Uninitialized{});
   vertexAngleSumsFromCornerAngles(MeshView(mesh), cornerAngles.raw().data(), vertexAngleSums.raw().data());
 }
 
@@ -78,18 +78,16 @@ void IntrinsicGeometryInterface::computeEdgeCotanWeights() {
   edgeCotanWeightsFromLengths(view, edgeLengths.raw().data(), faceAreas.raw().data(), edgeCotanWeights.raw().data());
 }
 
-// √(Σ A_f), summed in face order.
+// √(Σ A_f), summed in fixed blocks (utilities/block_sum.h).
 void IntrinsicGeometryInterface::computeShapeLengthScale() {
   faceAreasQ.ensureHave();
-  const double* area = faceAreas.raw().data();
-  shapeLengthScale = std::sqrt(std::accumulate(area, area + mesh.nFaces(), 0.));
+  shapeLengthScale = std::sqrt(sumInBlocks(faceAreas.raw().data(), mesh.nFaces()));
 }
 
-// Σ ℓ_e / E, summed in edge order (NaN on a mesh without edges).
+// Σ ℓ_e / E, summed in fixed blocks (NaN on a mesh without edges).
 void IntrinsicGeometryInterface::computeMeshLengthScale() {
   edgeLengthsQ.ensureHave();
-  const double* length = edgeLengths.raw().data();
-  meshLengthScale = std::accumulate(length, length + mesh.nEdges(), 0.) / mesh.nEdges();
+  meshLengthScale = sumInBlocks(edgeLengths.raw().data(), mesh.nEdges()) / mesh.nEdges();
 }
 
 void IntrinsicGeometryInterface::computeVertexGaussianCurvatures() {

@@ -11,12 +11,21 @@
 namespace geometrycentral {
 namespace surface {
 
+namespace {
+// The vertex-frame and transport kernels write every halfedge of a manifold mesh, so there the
+// array is left uninitialised; on a general mesh the halfedges they do not reach keep NaN.
+HalfedgeData<Vector2> halfedgeVectorData(SurfaceMesh& mesh) {
+  if (mesh.usesImplicitTwin()) return HalfedgeData<Vector2>(mesh, HalfedgeData<Vector2>::Uninitialized{});
+  return HalfedgeData<Vector2>(mesh, Vector2::undefined());
+}
+} // namespace
+
 void IntrinsicGeometryInterface::computeHalfedgeVectorsInFace() {
   MeshView view(mesh);
   requireTriangular(view, "halfedgeVectorsInFace");
   edgeLengthsQ.ensureHave();
   faceAreasQ.ensureHave();
-  halfedgeVectorsInFace = HalfedgeData<Vector2>(mesh);
+  halfedgeVectorsInFace = HalfedgeData<Vector2>(mesh, HalfedgeData<Vector2>::Uninitialized{}); // all written
   halfedgeVectorsInFaceFromLengths(view, edgeLengths.raw().data(), faceAreas.raw().data(),
                                    halfedgeVectorsInFace.raw().data());
 }
@@ -25,7 +34,7 @@ void IntrinsicGeometryInterface::computeTransportVectorsAcrossHalfedge() {
   MeshView view(mesh);
   requireTriangular(view, "transportVectorsAcrossHalfedge");
   halfedgeVectorsInFaceQ.ensureHave();
-  transportVectorsAcrossHalfedge = HalfedgeData<Vector2>(mesh, Vector2::undefined());
+  transportVectorsAcrossHalfedge = halfedgeVectorData(mesh);
   transportAcrossHalfedgesFromFaceVectors(view, halfedgeVectorsInFace.raw().data(),
                                           transportVectorsAcrossHalfedge.raw().data());
 }
@@ -35,9 +44,7 @@ void IntrinsicGeometryInterface::computeTransportVectorsAcrossHalfedge() {
 void IntrinsicGeometryInterface::computeHalfedgeVectorsInVertex() {
   edgeLengthsQ.ensureHave();
   cornerScaledAnglesQ.ensureHave();
-  // On a manifold mesh every halfedge is in its tail's fan and gets written.
-  halfedgeVectorsInVertex = mesh.usesImplicitTwin() ? HalfedgeData<Vector2>(mesh, HalfedgeData<Vector2>::Uninitialized{})
-                                                     : HalfedgeData<Vector2>(mesh, Vector2::undefined());
+  halfedgeVectorsInVertex = halfedgeVectorData(mesh);
   halfedgeVectorsInVertexFromScaledAngles(MeshView(mesh), edgeLengths.raw().data(), cornerScaledAngles.raw().data(),
                                           halfedgeVectorsInVertex.raw().data());
 }
@@ -45,7 +52,7 @@ void IntrinsicGeometryInterface::computeHalfedgeVectorsInVertex() {
 void IntrinsicGeometryInterface::computeTransportVectorsAlongHalfedge() {
   halfedgeVectorsInVertexQ.ensureHave();
   cornerScaledAnglesQ.ensureHave(); // for the tip side of a general mesh's boundary edges
-  transportVectorsAlongHalfedge = HalfedgeData<Vector2>(mesh, Vector2::undefined());
+  transportVectorsAlongHalfedge = halfedgeVectorData(mesh);
   transportAlongHalfedgesFromVertexVectors(MeshView(mesh), halfedgeVectorsInVertex.raw().data(),
                                            cornerScaledAngles.raw().data(), transportVectorsAlongHalfedge.raw().data());
 }

@@ -377,7 +377,10 @@ namespace {
 template <typename E>
 MeshData<E, size_t> rawOrderIndices(SurfaceMesh& mesh) {
   MeshData<E, size_t> out(mesh, typename MeshData<E, size_t>::Uninitialized{});
-  std::iota(out.raw().data(), out.raw().data() + out.raw().size(), size_t(0));
+  size_t* index = out.raw().data();
+  const size_t n = out.raw().size();
+  MESHQ_PARALLEL_FOR(n)
+  for (size_t i = 0; i < n; i++) index[i] = i;
   return out;
 }
 
@@ -386,8 +389,9 @@ template <typename E, typename Predicate>
 MeshData<E, size_t> indicesWhere(SurfaceMesh& mesh, Predicate counted) {
   MeshData<E, size_t> out(mesh, typename MeshData<E, size_t>::Uninitialized{});
   size_t* index = out.raw().data();
-  size_t next = 0;
-  for (Eigen::Index i = 0; i < out.raw().size(); i++) index[i] = counted(size_t(i)) ? next++ : INVALID_IND;
+  auto weight = [&](size_t i) -> size_t { return counted(i) ? 1 : 0; };
+  const detail::BlockScan<decltype(weight)> countedBefore(out.raw().size(), weight);
+  countedBefore.forEach([&](size_t i, size_t offset) { index[i] = counted(i) ? offset : INVALID_IND; });
   return out;
 }
 } // namespace

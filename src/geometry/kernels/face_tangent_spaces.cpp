@@ -1,4 +1,5 @@
 #include "geometry/kernels/face_tangent_spaces.h"
+#include "mesh/triangle_gather.h"
 #include "utilities/parallel_for.h"
 
 namespace geometrycentral {
@@ -6,11 +7,8 @@ namespace surface {
 
 void halfedgeVectorsInFaceFromLengths(const MeshView& m, const double* edgeLength, const double* faceArea,
                                       Vector2* halfedgeVector) {
-  MESHQ_PARALLEL_FOR(m.nFaces)
-  for (size_t f = 0; f < m.nFaces; f++) {
-    size_t hAB = m.fHalfedge[f];
-    size_t hBC = m.heNext[hAB];
-    size_t hCA = m.heNext[hBC];
+  forEachTriangle(m, [&](size_t f, const TriangleCorners& c) {
+    const size_t hAB = c.halfedge[0], hBC = c.halfedge[1], hCA = c.halfedge[2];
     double lAB = edgeLength[m.edge(hAB)];
     double lBC = edgeLength[m.edge(hBC)];
     double lCA = edgeLength[m.edge(hCA)];
@@ -23,21 +21,29 @@ void halfedgeVectorsInFaceFromLengths(const MeshView& m, const double* edgeLengt
     halfedgeVector[hAB] = pB;
     halfedgeVector[hBC] = pC - pB;
     halfedgeVector[hCA] = -pC;
-  }
+  });
 
-  if (!m.implicitTwin) return; // general meshes have no exterior halfedges
-  MESHQ_PARALLEL_FOR(m.nHalfedges)
-  for (size_t h = 0; h < m.nHalfedges; h++) {
-    if (!m.isInterior(h)) halfedgeVector[h] = Vector2::undefined();
+  // The exterior halfedges of a manifold mesh are its boundary loops (a general mesh has none).
+  if (!m.implicitTwin) return;
+  for (size_t b = 0; b < m.nBoundaryLoops; b++) {
+    const size_t first = m.fHalfedge[m.nFaces + b];
+    size_t h = first;
+    do {
+      halfedgeVector[h] = Vector2::undefined();
+      h = m.heNext[h];
+    } while (h != first);
   }
 }
 
 void transportAcrossHalfedgesFromFaceVectors(const MeshView& m, const Vector2* halfedgeVector, Vector2* transport) {
   MESHQ_PARALLEL_FOR(m.nEdges)
   for (size_t e = 0; e < m.nEdges; e++) {
-    if (m.edgeIsBoundary(e)) continue;
     size_t a = m.edgeHalfedge(e);
-    size_t b = m.twin(a);
+    size_t b = m.twin(a); // a itself on a general mesh's boundary edge
+    if (m.edgeIsBoundary(e)) {
+      transport[a] = transport[b] = Vector2::undefined();
+      continue;
+    }
     // z_a and z_b are the same edge seen from its two faces, pointing opposite ways.
     Vector2 rotation = unit(-halfedgeVector[b] / halfedgeVector[a]);
     transport[a] = rotation;
