@@ -46,7 +46,7 @@ void ExtrinsicGeometryInterface::computeVertexPrincipalCurvatureDirections() {
   edgeLengthsQ.ensureHave();
   edgeDihedralAnglesQ.ensureHave();
   halfedgeVectorsInVertexQ.ensureHave();
-  vertexPrincipalCurvatureDirections = VertexData<Vector2>(mesh);
+  vertexPrincipalCurvatureDirections = VertexData<Vector2>(mesh, VertexData<Vector2>::Uninitialized{});
   vertexPrincipalDirectionsFromDihedralAngles(MeshView(mesh), edgeLengths.raw().data(), edgeDihedralAngles.raw().data(),
                                               halfedgeVectorsInVertex.raw().data(),
                                               vertexPrincipalCurvatureDirections.raw().data());

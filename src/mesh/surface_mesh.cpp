@@ -389,9 +389,8 @@ template <typename E, typename Predicate>
 MeshData<E, size_t> indicesWhere(SurfaceMesh& mesh, Predicate counted) {
   MeshData<E, size_t> out(mesh, typename MeshData<E, size_t>::Uninitialized{});
   size_t* index = out.raw().data();
-  auto weight = [&](size_t i) -> size_t { return counted(i) ? 1 : 0; };
-  const detail::BlockScan<decltype(weight)> countedBefore(out.raw().size(), weight);
-  countedBefore.forEach([&](size_t i, size_t offset) { index[i] = counted(i) ? offset : INVALID_IND; });
+  size_t next = 0;
+  for (Eigen::Index i = 0; i < out.raw().size(); i++) index[i] = counted(size_t(i)) ? next++ : INVALID_IND;
   return out;
 }
 } // namespace
@@ -403,6 +402,7 @@ FaceData<size_t> SurfaceMesh::getFaceIndices() { return rawOrderIndices<Face>(*t
 BoundaryLoopData<size_t> SurfaceMesh::getBoundaryLoopIndices() { return rawOrderIndices<BoundaryLoop>(*this); }
 // Corners are the interior halfedges.
 CornerData<size_t> SurfaceMesh::getCornerIndices() {
+  if (nInteriorHalfedges() == nHalfedgesCapacity()) return rawOrderIndices<Corner>(*this); // no exterior halfedges
   const size_t* face = heFaceArr.data();
   const size_t nFacesHere = nFaces();
   return indicesWhere<Corner>(*this, [&](size_t h) { return face[h] < nFacesHere; });
