@@ -1,5 +1,4 @@
 #include "geometry/kernels/angle_defect_curvatures.h"
-#include "mesh/triangle_gather.h"
 #include "utilities/parallel_for.h"
 
 #include "geometrycentral/utilities/utilities.h"
@@ -13,9 +12,13 @@ void vertexAngleDefects(const MeshView& m, const double* angleSum, const char* v
 }
 
 void faceAngleDefects(const MeshView& m, const double* scaledAngle, double* curvature) {
-  forEachTriangle(m, [&](size_t f, const TriangleCorners& c) {
-    curvature[f] = -PI + scaledAngle[c.halfedge[0]] + scaledAngle[c.halfedge[1]] + scaledAngle[c.halfedge[2]];
-  });
+  MESHQ_PARALLEL_FOR(m.nFaces)
+  for (size_t f = 0; f < m.nFaces; f++) {
+    size_t h0 = m.fHalfedge[f];
+    size_t h1 = m.heNext[h0];
+    size_t h2 = m.heNext[h1];
+    curvature[f] = -PI + scaledAngle[h0] + scaledAngle[h1] + scaledAngle[h2];
+  }
 }
 
 } // namespace surface

@@ -1,5 +1,5 @@
 #include "geometry/kernels/principal_curvature_directions.h"
-#include "mesh/triangle_gather.h"
+#include "utilities/parallel_for.h"
 
 #include <algorithm>
 
@@ -32,15 +32,18 @@ void vertexPrincipalDirectionsFromDihedralAngles(const MeshView& m, const double
 void facePrincipalDirectionsFromDihedralAngles(const MeshView& m, const double* edgeLengths,
                                                const double* dihedralAngles, const Vector2* halfedgeVectorsInFace,
                                                Vector2* directions) {
-  // Triangles only (the face vectors need them).
-  forEachTriangle(m, [&](size_t f, const TriangleCorners& c) {
+  MESHQ_PARALLEL_FOR(m.nFaces)
+  for (size_t f = 0; f < m.nFaces; f++) {
     Vector2 sum = Vector2::zero();
-    for (size_t h : c.halfedge) {
+    const size_t h0 = m.fHalfedge[f];
+    size_t h = h0;
+    do {
       const size_t e = m.edge(h);
       sum += creaseTerm(halfedgeVectorsInFace[h], edgeLengths[e], dihedralAngles[e]);
-    }
+      h = m.heNext[h];
+    } while (h != h0);
     directions[f] = sum;
-  });
+  }
 }
 
 } // namespace surface
