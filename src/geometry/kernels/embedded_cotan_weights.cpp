@@ -1,8 +1,7 @@
 #include "geometry/kernels/embedded_cotan_weights.h"
 #include "mesh/triangle_gather.h"
+#include "utilities/fresh_buffer.h"
 #include "utilities/parallel_for.h"
-
-#include <algorithm>
 
 namespace geometrycentral {
 namespace surface {
@@ -22,28 +21,21 @@ void edgeCotanWeightsFromPositions(const MeshView& m, const Vector3* positions, 
     for (size_t e = 0; e < m.nEdges; e++) edgeWeights[e] = edgeCotanWeightAt(m, positions, e);
     return;
   }
-  // Manifold: edge e = (i, j) is halfedges 2e (i -> j) and 2e + 1 (j -> i); the corner opposite
-  // halfedge h is the tip of next(h). Blocks of edges first gather their four vertices, a loop of
-  // independent loads the processor overlaps, then compute.
-  constexpr size_t kBlock = 256;
-  const size_t nBlocks = (m.nEdges + kBlock - 1) / kBlock;
-  MESHQ_PARALLEL_FOR_BLOCKS(m.nEdges, kBlock)
-  for (size_t b = 0; b < nBlocks; b++) {
-    const size_t begin = b * kBlock, end = std::min(m.nEdges, begin + kBlock);
-    size_t opposite[2 * kBlock];
-    for (size_t h = 2 * begin; h < 2 * end; h++) {
-      opposite[h - 2 * begin] = m.isInterior(h) ? m.heVertex[m.heNext[h] ^ 1] : INVALID_IND;
-    }
-    for (size_t e = begin; e < end; e++) {
-      const size_t h = 2 * e;
-      const Vector3 &pi = positions[m.heVertex[h]], &pj = positions[m.heVertex[h + 1]];
-      const size_t k = opposite[h - 2 * begin], l = opposite[h + 1 - 2 * begin];
-      double w = 0.;
-      if (k != INVALID_IND) w += halfCotanOpposite(pi, pj, positions[k]);
-      if (l != INVALID_IND) w += halfCotanOpposite(pj, pi, positions[l]);
-      edgeWeights[e] = w;
-    }
+  // Manifold: edge e is halfedges 2e and 2e + 1. The halfedge weights are computed per face (three
+  // position loads per face rather than four per edge) into a scratch array, exterior halfedges
+  // 0, then added in pairs: w_2e + w_2e+1 is the same number in either order.
+  FreshBuffer<double> halfedgeWeights = allocateFresh<double>(m.nHalfedges);
+  halfedgeCotanWeightsFromPositions(m, positions, halfedgeWeights.get());
+  for (size_t b = 0; b < m.nBoundaryLoops; b++) {
+    const size_t first = m.fHalfedge[m.nFaces + b];
+    size_t h = first;
+    do {
+      halfedgeWeights[h] = 0.;
+      h = m.heNext[h];
+    } while (h != first);
   }
+  MESHQ_PARALLEL_FOR(m.nEdges)
+  for (size_t e = 0; e < m.nEdges; e++) edgeWeights[e] = halfedgeWeights[2 * e] + halfedgeWeights[2 * e + 1];
 }
 
 } // namespace surface
