@@ -25,6 +25,19 @@ struct TriangleCorners {
 // Faces are gathered and handed out in blocks of kTriangleBlock consecutive faces.
 constexpr size_t kTriangleBlock = 256;
 
+// corners[i - first] = face i's, for first <= i < last.
+inline void gatherTriangles(const MeshView& m, size_t first, size_t last, TriangleCorners* corners) {
+  for (size_t f = first; f < last; f++) {
+    TriangleCorners& c = corners[f - first];
+    c.halfedge[0] = m.fHalfedge[f];
+    c.halfedge[1] = m.heNext[c.halfedge[0]];
+    c.halfedge[2] = m.heNext[c.halfedge[1]];
+    c.vertex[0] = m.tail(c.halfedge[0]);
+    c.vertex[1] = m.tail(c.halfedge[1]);
+    c.vertex[2] = m.tip(c.halfedge[1]); // beside vertex[1] in memory on a manifold mesh
+  }
+}
+
 // Calls blockBody(first, count, corners) once per block of faces [first, first + count),
 // corners[i] being face first + i's; m must have only triangles (m.allTriangles).
 template <typename BlockBodyF>
@@ -34,16 +47,19 @@ void forEachTriangleBlock(const MeshView& m, BlockBodyF blockBody) {
   for (size_t b = 0; b < nBlocks; b++) {
     const size_t begin = b * kTriangleBlock, end = std::min(m.nFaces, begin + kTriangleBlock);
     TriangleCorners block[kTriangleBlock];
-    for (size_t f = begin; f < end; f++) {
-      TriangleCorners& c = block[f - begin];
-      c.halfedge[0] = m.fHalfedge[f];
-      c.halfedge[1] = m.heNext[c.halfedge[0]];
-      c.halfedge[2] = m.heNext[c.halfedge[1]];
-      c.vertex[0] = m.tail(c.halfedge[0]);
-      c.vertex[1] = m.tail(c.halfedge[1]);
-      c.vertex[2] = m.tip(c.halfedge[1]); // beside vertex[1] in memory on a manifold mesh
-    }
+    gatherTriangles(m, begin, end, block);
     blockBody(begin, end - begin, static_cast<const TriangleCorners*>(block));
+  }
+}
+
+// The same, serially and in face order: for scatters whose sums must not depend on the thread count.
+template <typename BodyF>
+void forEachTriangleInOrder(const MeshView& m, BodyF body) {
+  TriangleCorners block[kTriangleBlock];
+  for (size_t begin = 0; begin < m.nFaces; begin += kTriangleBlock) {
+    const size_t end = std::min(m.nFaces, begin + kTriangleBlock);
+    gatherTriangles(m, begin, end, block);
+    for (size_t f = begin; f < end; f++) body(f, static_cast<const TriangleCorners&>(block[f - begin]));
   }
 }
 

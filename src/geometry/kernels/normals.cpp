@@ -1,4 +1,5 @@
 #include "geometry/kernels/normals.h"
+#include "mesh/triangle_gather.h"
 #include "utilities/parallel_for.h"
 
 #include <algorithm>
@@ -13,13 +14,27 @@ void faceNormalsFromPositions(const MeshView& m, const Vector3* positions, Vecto
 
 void vertexNormalsFromFaceNormals(const MeshView& m, const Vector3* faceNormals, const double* cornerAngles,
                                   Vector3* vertexNormals) {
-  // The weighted sums: a serial scatter in corner order (sequential, and the same order for any
-  // thread count); then each vertex normalises its own sum.
+  // The weighted sums: a serial scatter in face order, each face's corners in order (the same
+  // order for any thread count, and for a SurfaceMesh and a ManifoldSurfaceMesh of the same
+  // faces); then each vertex normalises its own sum.
   std::fill(vertexNormals, vertexNormals + m.nVertices, Vector3::zero());
-  for (size_t h = 0; h < m.nHalfedges; h++) {
-    if (!m.isInterior(h)) continue;
-    const Vector3& n = faceNormals[m.heFace[h]];
-    if (n.isFinite()) vertexNormals[m.tail(h)] += cornerAngles[h] * n;
+  if (m.allTriangles) {
+    forEachTriangleInOrder(m, [&](size_t f, const TriangleCorners& c) {
+      const Vector3 n = faceNormals[f];
+      if (!n.isFinite()) return;
+      for (int i = 0; i < 3; i++) vertexNormals[c.vertex[i]] += cornerAngles[c.halfedge[i]] * n;
+    });
+  } else {
+    for (size_t f = 0; f < m.nFaces; f++) {
+      const Vector3 n = faceNormals[f];
+      if (!n.isFinite()) continue;
+      const size_t first = m.fHalfedge[f];
+      size_t h = first;
+      do {
+        vertexNormals[m.tail(h)] += cornerAngles[h] * n;
+        h = m.heNext[h];
+      } while (h != first);
+    }
   }
   MESHQ_PARALLEL_FOR(m.nVertices)
   for (size_t v = 0; v < m.nVertices; v++) vertexNormals[v] = unit(vertexNormals[v]);
