@@ -46,7 +46,9 @@ if(MESHQ_HAVE_LIBMVEC)
   target_compile_definitions(meshq PRIVATE MESHQ_HAVE_LIBMVEC)
   target_link_libraries(meshq PUBLIC mvec)
 endif()
-target_compile_options(meshq PRIVATE -Wall -Wextra)
+# -fno-math-errno: meshq never reads errno, and without it GCC cannot vectorise a loop that calls
+# sqrt (it must keep the scalar call that sets errno); the results are the same, IEEE sqrt either way.
+target_compile_options(meshq PRIVATE -Wall -Wextra -fno-math-errno)
 set_target_properties(meshq PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # ---- Command-line tool and examples.
