@@ -1,4 +1,5 @@
 #include "geometry/kernels/face_tangent_spaces.h"
+#include "geometry/kernels/unit_rotation.h"
 #include "mesh/triangle_gather.h"
 #include "utilities/parallel_for.h"
 
@@ -45,9 +46,9 @@ void transportAcrossHalfedgesFromFaceVectors(const MeshView& m, const Vector2* h
       continue;
     }
     // z_a and z_b are the same edge seen from its two faces, pointing opposite ways.
-    Vector2 rotation = unit(-halfedgeVector[b] / halfedgeVector[a]);
+    Vector2 rotation = unitRotationBetween(halfedgeVector[a], -halfedgeVector[b]);
     transport[a] = rotation;
-    transport[b] = rotation.inv();
+    transport[b] = rotation.conj();
   }
 }
 

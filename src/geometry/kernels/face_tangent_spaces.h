@@ -20,7 +20,7 @@ void halfedgeVectorsInFaceFromLengths(const MeshView& m, const double* edgeLengt
 
 // transport[h] = the unit rotation taking vectors in h.face()'s frame to h.twin().face()'s frame.
 // For an edge with a = e.halfedge(), b = twin(a) (the first sibling on a general mesh):
-// r = unit(−z_b / z_a), transport[a] = r, transport[b] = r⁻¹. The halfedges of a boundary edge
+// r = unit(−z_b / z_a), transport[a] = r, transport[b] = r⁻¹ = r̄. The halfedges of a boundary edge
 // get NaN; siblings beyond the first (non-manifold edges) are left as the caller filled them (NaN).
 void transportAcrossHalfedgesFromFaceVectors(const MeshView& m, const Vector2* halfedgeVector, Vector2* transport);
 

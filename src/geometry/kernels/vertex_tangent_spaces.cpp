@@ -1,3 +1,4 @@
+#include "geometry/kernels/unit_rotation.h"
 #include "geometry/kernels/vertex_tangent_spaces.h"
 #include "utilities/parallel_for.h"
 #include "utilities/vector_math.h"
@@ -155,14 +156,14 @@ void transportAlongHalfedgesFromVertexVectors(const MeshView& m, const Vector2* 
     size_t a = m.edgeHalfedge(e);
     size_t b = m.twin(a);
     if (b != a) {
-      Vector2 rotation = unit(-halfedgeVector[b] / halfedgeVector[a]);
+      Vector2 rotation = unitRotationBetween(halfedgeVector[a], -halfedgeVector[b]);
       transport[a] = rotation;
-      transport[b] = rotation.inv();
+      transport[b] = rotation.conj();
     } else {
       // Boundary edge of a general mesh: at the tip, e lies one corner counter-clockwise of next(a).
       size_t atTip = m.heNext[a];
       Vector2 edgeAtTip = halfedgeVector[atTip] * Vector2::fromAngle(scaledAngle[atTip]);
-      transport[a] = unit(-edgeAtTip / halfedgeVector[a]);
+      transport[a] = unitRotationBetween(halfedgeVector[a], -edgeAtTip);
     }
   }
 }

@@ -30,7 +30,7 @@ void halfedgeVectorsInVertexFromScaledAngles(const MeshView& m, const double* ed
 
 // transport[h] = the unit rotation taking vectors in the frame of h's tail to the frame of its
 // tip. For a = e.halfedge() and b = twin(a): r = unit(−V_b / V_a), transport[a] = r and
-// transport[b] = r⁻¹. On a general mesh a boundary edge has only a, and the direction of e at
+// transport[b] = r⁻¹ = r̄. On a general mesh a boundary edge has only a, and the direction of e at
 // the tip is one corner counter-clockwise past next(a): V_b is replaced by V_next(a)·e^{iθ̃}.
 // Siblings beyond the first (non-manifold edges) are left as the caller filled them (NaN).
 void transportAlongHalfedgesFromVertexVectors(const MeshView& m, const Vector2* halfedgeVector,
