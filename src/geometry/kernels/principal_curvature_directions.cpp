@@ -32,16 +32,17 @@ void vertexPrincipalDirectionsFromDihedralAngles(const MeshView& m, const double
 void facePrincipalDirectionsFromDihedralAngles(const MeshView& m, const double* edgeLengths,
                                                const double* dihedralAngles, const Vector2* halfedgeVectorsInFace,
                                                Vector2* directions) {
+  // Triangles only (the face vectors need them): two next() loads per face, not a loop of three.
   MESHQ_PARALLEL_FOR(m.nFaces)
   for (size_t f = 0; f < m.nFaces; f++) {
-    Vector2 sum = Vector2::zero();
     const size_t h0 = m.fHalfedge[f];
-    size_t h = h0;
-    do {
+    const size_t h1 = m.heNext[h0];
+    const size_t h2 = m.heNext[h1];
+    Vector2 sum = Vector2::zero();
+    for (size_t h : {h0, h1, h2}) {
       const size_t e = m.edge(h);
       sum += creaseTerm(halfedgeVectorsInFace[h], edgeLengths[e], dihedralAngles[e]);
-      h = m.heNext[h];
-    } while (h != h0);
+    }
     directions[f] = sum;
   }
 }
