@@ -56,5 +56,20 @@ struct MeshView {
   }
 };
 
+// Calls body(h) for every exterior halfedge of a manifold mesh, loop by loop (a general mesh has
+// none: every halfedge there has a face).
+template <typename BodyF>
+void forEachExteriorHalfedge(const MeshView& m, BodyF body) {
+  if (!m.implicitTwin) return;
+  for (size_t b = 0; b < m.nBoundaryLoops; b++) {
+    const size_t first = m.fHalfedge[m.nFaces + b];
+    size_t h = first;
+    do {
+      body(h);
+      h = m.heNext[h];
+    } while (h != first);
+  }
+}
+
 } // namespace surface
 } // namespace geometrycentral

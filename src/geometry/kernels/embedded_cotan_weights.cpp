@@ -26,14 +26,7 @@ void edgeCotanWeightsFromPositions(const MeshView& m, const Vector3* positions, 
   // 0, then added in pairs: w_2e + w_2e+1 is the same number in either order.
   FreshBuffer<double> halfedgeWeights = allocateFresh<double>(m.nHalfedges);
   halfedgeCotanWeightsFromPositions(m, positions, halfedgeWeights.get());
-  for (size_t b = 0; b < m.nBoundaryLoops; b++) {
-    const size_t first = m.fHalfedge[m.nFaces + b];
-    size_t h = first;
-    do {
-      halfedgeWeights[h] = 0.;
-      h = m.heNext[h];
-    } while (h != first);
-  }
+  forEachExteriorHalfedge(m, [&](size_t h) { halfedgeWeights[h] = 0.; });
   MESHQ_PARALLEL_FOR(m.nEdges)
   for (size_t e = 0; e < m.nEdges; e++) edgeWeights[e] = halfedgeWeights[2 * e] + halfedgeWeights[2 * e + 1];
 }

@@ -24,16 +24,7 @@ void halfedgeVectorsInFaceFromLengths(const MeshView& m, const double* edgeLengt
     halfedgeVector[hCA] = -pC;
   });
 
-  // The exterior halfedges of a manifold mesh are its boundary loops (a general mesh has none).
-  if (!m.implicitTwin) return;
-  for (size_t b = 0; b < m.nBoundaryLoops; b++) {
-    const size_t first = m.fHalfedge[m.nFaces + b];
-    size_t h = first;
-    do {
-      halfedgeVector[h] = Vector2::undefined();
-      h = m.heNext[h];
-    } while (h != first);
-  }
+  forEachExteriorHalfedge(m, [&](size_t h) { halfedgeVector[h] = Vector2::undefined(); });
 }
 
 void transportAcrossHalfedgesFromFaceVectors(const MeshView& m, const Vector2* halfedgeVector, Vector2* transport) {
