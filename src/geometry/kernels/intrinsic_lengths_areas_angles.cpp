@@ -3,6 +3,8 @@
 
 #include "geometry/kernels/triangle_from_lengths.h"
 
+#include <algorithm>
+
 namespace geometrycentral {
 namespace surface {
 
@@ -31,13 +33,29 @@ void faceAreasFromLengths(const MeshView& m, const double* edgeLength, double* f
 void cornerAnglesFromLengths(const MeshView& m, const double* edgeLength, double* cornerAngle) {
   // The corner of halfedge h = (i → j) in triangle (i, j, k) is at i, between sides ij and ki,
   // opposite jk.
-  MESHQ_PARALLEL_FOR(m.nHalfedges)
-  for (size_t h = 0; h < m.nHalfedges; h++) {
-    if (!m.isInterior(h)) continue;
-    size_t hOpposite = m.heNext[h];
-    size_t hBefore = m.heNext[hOpposite];
-    cornerAngle[h] =
-        triangleAngleFromLengths(edgeLength[m.edge(h)], edgeLength[m.edge(hBefore)], edgeLength[m.edge(hOpposite)]);
+  // A block's terms first, then their atan in one call.
+  constexpr size_t kBlock = 256;
+  const size_t nBlocks = (m.nHalfedges + kBlock - 1) / kBlock;
+  MESHQ_PARALLEL_FOR_BLOCKS(m.nHalfedges, kBlock)
+  for (size_t b = 0; b < nBlocks; b++) {
+    const size_t begin = b * kBlock, end = std::min(m.nHalfedges, begin + kBlock);
+    TriangleAngleTerms terms[kBlock];
+    double halfAngleAtan[kBlock];
+    for (size_t h = begin; h < end; h++) {
+      TriangleAngleTerms& t = terms[h - begin];
+      t = {-1., 0.}; // exterior halfedges: skipped below
+      if (m.isInterior(h)) {
+        size_t hOpposite = m.heNext[h];
+        size_t hBefore = m.heNext[hOpposite];
+        t = triangleAngleTermsFromLengths(edgeLength[m.edge(h)], edgeLength[m.edge(hBefore)],
+                                          edgeLength[m.edge(hOpposite)]);
+      }
+      halfAngleAtan[h - begin] = t.halfAngleTangent;
+    }
+    atanArray(halfAngleAtan, halfAngleAtan, end - begin);
+    for (size_t h = begin; h < end; h++) {
+      if (m.isInterior(h)) cornerAngle[h] = triangleAngleFromTerms(terms[h - begin], halfAngleAtan[h - begin]);
+    }
   }
 }
 

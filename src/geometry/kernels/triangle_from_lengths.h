@@ -8,6 +8,7 @@
 // of a Needle-like Triangle", 2014), which keep full relative accuracy on needles and slivers.
 
 #include "geometrycentral/utilities/utilities.h"
+#include "utilities/vector_math.h"
 
 #include <cmath>
 #include <utility>
@@ -35,14 +36,29 @@ inline double triangleAreaFromLengths(double a, double b, double c) {
 // Lengths violating the triangle inequality give the limits 0 or π, as the clamped law of
 // cosines does; so does a zero-length side a or b, except when the other two sides are equal
 // (the angle is then undefined: 0/0 = NaN, as in the reference).
-inline double triangleAngleFromLengths(double a, double b, double c) {
+// The angle is computed in two steps so that kernels can take the atan of a whole block at once
+// (utilities/vector_math.h): the terms hold √(...) (the tangent of θ/2), or a negative value and
+// the limit angle where the lengths violate the triangle inequality.
+struct TriangleAngleTerms {
+  double halfAngleTangent; // < 0: the angle is `limit`
+  double limit;
+};
+inline TriangleAngleTerms triangleAngleTermsFromLengths(double a, double b, double c) {
   if (a < b) std::swap(a, b);
   double mu = b >= c ? c - (a - b) : b - (a - c);
   double numerator = ((a - b) + c) * mu;
   double denominator = (a + (b + c)) * ((a - c) + b);
   double ratio = numerator / denominator;
-  if (ratio < 0.) return denominator < 0. ? PI : 0.; // c too long: π; c too short: 0
-  return 2. * std::atan(std::sqrt(ratio));
+  if (ratio < 0.) return {-1., denominator < 0. ? PI : 0.}; // c too long: π; c too short: 0
+  return {std::sqrt(ratio), 0.};
+}
+// θ from the terms and atan(terms.halfAngleTangent).
+inline double triangleAngleFromTerms(const TriangleAngleTerms& terms, double atanOfHalfAngleTangent) {
+  return terms.halfAngleTangent < 0. ? terms.limit : 2. * atanOfHalfAngleTangent;
+}
+inline double triangleAngleFromLengths(double a, double b, double c) {
+  const TriangleAngleTerms terms = triangleAngleTermsFromLengths(a, b, c);
+  return triangleAngleFromTerms(terms, atanOne(terms.halfAngleTangent));
 }
 
 // ½ cot θ_k for side ij of triangle (i, j, k) with area A: cot θ_k = (ℓ_jk² + ℓ_ki² − ℓ_ij²) / 4A.
