@@ -3,8 +3,9 @@
 // thread count. The items are cut into blocks of kParallelChunk; each block is summed with four
 // interleaved partial sums, s_k = Σ x_{4j+k}, as (s0 + s1) + (s2 + s3), and the block sums are
 // added in block order.
-// Besides the speed this is more accurate than one running sum (its rounding error grows with the
-// block count, not the item count); it differs from the reference's running sum in the last bits.
+// Besides the speed its error bound is smaller than one running sum's: it grows with about
+// 1,024 + n / 4,096 additions in a row instead of n. It differs from the reference's running sum
+// in the last bits.
 
 #include "utilities/parallel_for.h"
 
