@@ -17,8 +17,9 @@ int runBuiltinReport(const TorusParameters& torus, bool quiet);
 // `meshq info MESH`: the surface report on a file.
 int runInfo(const std::string& meshPath, bool manifold, bool quiet);
 
-// `meshq list`: every quantity with its element, value type and definition; then the output types.
-int runList();
+// `meshq list`: every quantity with its element, value type, face degrees and definition; then the
+// output types. `markdown`: the quantity reference page (docs/QUANTITIES.md) instead.
+int runList(bool markdown);
 
 struct ComputeOptions {
   std::string meshPath;

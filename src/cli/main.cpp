@@ -55,6 +55,8 @@ int runCommandLine(int argc, char** argv) {
   addMeshArguments(info);
 
   CLI::App* list = app.add_subcommand("list", "every quantity with its element, value type and definition");
+  bool listMarkdown = false;
+  list->add_flag("--markdown", listMarkdown, "print the quantity reference page (docs/QUANTITIES.md) instead");
 
   ComputeOptions compute;
   CLI::App* computeCommand = app.add_subcommand(
@@ -101,7 +103,7 @@ int runCommandLine(int argc, char** argv) {
   }
 
   if (*info) return runInfo(meshPath, manifold, quiet);
-  if (*list) return runList();
+  if (*list) return runList(listMarkdown);
   if (*computeCommand) {
     compute.meshPath = meshPath;
     compute.manifold = manifold;

@@ -1,7 +1,7 @@
 #pragma once
-// The one table of quantities the command-line tool knows: every member of SPEC §7 and §8 under
-// its geometry-central member name. `list`, `compute`, `render` and the surface report all go
-// through it; nothing else in src/cli names a geometry member.
+// The quantities the command-line tool knows: every row of meshq/quantity_list.h, under its
+// geometry-central member name. `list`, `compute`, `render` and the surface report all go through
+// it; nothing else in src/cli names a geometry member.
 
 #include "quantity_types.h"
 
@@ -19,13 +19,14 @@ struct QuantityInfo {
   std::string group; // section of the quantity reference, e.g. "Curvature"
   ElementKind element;
   ValueType valueType;
+  bool trianglesOnly;     // throws on meshes with a non-triangular face
   std::string definition; // one line
   // Requires the quantity on the geometry, copies it out, and releases the requirement. Throws
   // what the library throws (e.g. a triangle-only quantity on a polygon mesh).
   std::function<QuantityValues(geometrycentral::surface::VertexPositionGeometry&)> evaluate;
 };
 
-// Every quantity, in the order of the quantity reference.
+// Every quantity, in the order of the quantity reference (MESHQ_QUANTITY_GROUPS).
 const std::vector<QuantityInfo>& quantityRegistry();
 
 // The quantity called `name`; throws UsageError naming it (and the closest known name) if none is.

@@ -10,6 +10,7 @@
 
 #include "geometrycentral/surface/surface_mesh.h"
 #include "geometrycentral/utilities/dependent_quantity.h"
+#include "meshq/quantity_list.h"
 
 #include <mutex>
 #include <vector>
@@ -40,15 +41,9 @@ protected:
   std::vector<DependentQuantity*> quantities;
   std::recursive_mutex cacheMutex;
 
-  // ---- Indices: dense numberings equal to the mesh's get*Indices().
-  GC_DECLARE_QUANTITY(VertexData<size_t>, vertexIndices, VertexIndices)
-  // Dense over interior vertices, INVALID_IND on boundary vertices.
-  GC_DECLARE_QUANTITY(VertexData<size_t>, interiorVertexIndices, InteriorVertexIndices)
-  GC_DECLARE_QUANTITY(HalfedgeData<size_t>, halfedgeIndices, HalfedgeIndices)
-  GC_DECLARE_QUANTITY(CornerData<size_t>, cornerIndices, CornerIndices)
-  GC_DECLARE_QUANTITY(EdgeData<size_t>, edgeIndices, EdgeIndices)
-  GC_DECLARE_QUANTITY(FaceData<size_t>, faceIndices, FaceIndices)
-  GC_DECLARE_QUANTITY(BoundaryLoopData<size_t>, boundaryLoopIndices, BoundaryLoopIndices)
+  // ---- The index quantities: one row each in meshq/quantity_list.h (MESHQ_BASE_QUANTITIES), which
+  // gives every quantity's member name, type and definition.
+  MESHQ_BASE_QUANTITIES(MESHQ_DECLARE_LISTED_QUANTITY)
 };
 
 } // namespace surface
