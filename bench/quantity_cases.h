@@ -1,6 +1,6 @@
 #pragma once
 // Every quantity and operator of the geometry API, as benchmark cases. A case is timed as a cold
-// require on a fresh geometry whose direct dependencies (the reference's, SPEC §7) were required
+// require on a fresh geometry whose direct dependencies (the reference's) were required
 // beforehand, untimed: the time is the quantity's own kernel, the same work in both libraries.
 
 #include "bench_api.h"

@@ -1,5 +1,5 @@
 // The opening example of the seed document (quantities.md), verbatim except for the std::tie
-// typo the spec fixes (SPEC §9). Run it in a directory that holds spot.obj.
+// typo in its std::tie line (fixed so that it compiles). Run it in a directory that holds spot.obj.
 #include "geometrycentral/surface/vertex_position_geometry.h"
 #include "geometrycentral/surface/meshio.h"
 using namespace geometrycentral::surface;

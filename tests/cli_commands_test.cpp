@@ -179,7 +179,7 @@ TEST_F(CliInfo, BoundaryLoopsAndGaussBonnetWithGeodesicCurvature) {
     if (manifold) args.push_back("--manifold");
     CliResult r = runCli(args);
     ASSERT_TRUE(succeeded(r));
-    // An annulus: genus 0 (the reference says −1; SPEC §0), two boundary loops on either reader.
+    // An annulus: genus 0 (the reference says −1; docs/CONVENTIONS.md), two boundary loops on either reader.
     EXPECT_NE(reportLine(r.out, "topology").find("genus 0, 1 component, 2 boundary loops; manifold, oriented"),
               std::string::npos)
         << r.out;
@@ -227,7 +227,7 @@ TEST_F(CliInfo, RealMeshesMatchTheirReferenceCounts) {
 
 // ---- list, help, version, quiet.
 
-// Every member of SPEC §7 and §8 with its element and value type, written out independently of the
+// Every quantity of docs/QUANTITIES.md with its element and value type, written out independently of the
 // tool's registry.
 const std::map<std::string, std::pair<std::string, std::string>>& specQuantities() {
   static const std::map<std::string, std::pair<std::string, std::string>> table = {

@@ -1,7 +1,7 @@
 // End to end against geometry-central: `meshq compute` on the real meshes with full reference dumps,
 // in both reader modes, must reproduce the reference values (relative 1e-8, NaN where the reference
 // has NaN) in dense element order, and must fail, naming the quantity, where the reference throws.
-// Only quantities without a documented deviation (SPEC §0) are used here.
+// Only quantities without a documented deviation (docs/CONVENTIONS.md) are used here.
 
 #include "cli_test_helpers.h"
 #include "reference_compare.h"

@@ -236,7 +236,7 @@ TEST(ExtrinsicTangentBases, VertexBasesAreOrthonormalAndFollowTheVertexFrame) {
     for (Vertex v : s.mesh->vertices()) {
       const auto& b = g.vertexTangentBasis[v];
       expectOrthonormalRightHanded(b, g.vertexNormals[v], 1e-14);
-      // At a boundary vertex the angles are scaled to span π (SPEC §7.4), so the frame is not close
+      // At a boundary vertex the angles are scaled to span π (docs/CONVENTIONS.md), so the frame is not close
       // to an isometry there and the edges disagree about X.
       if (v.isBoundary()) continue;
       // X ≈ the projection of v.halfedge(): on these meshes within 0.1 rad.
@@ -271,7 +271,7 @@ TEST(ExtrinsicTangentBases, PlanarFramesAreExact) {
   }
 }
 
-// SPEC §0: on a general mesh the bases follow the manifold rule. On the same surface, both mesh
+// docs/CONVENTIONS.md: on a general mesh the bases follow the manifold rule. On the same surface, both mesh
 // kinds give the same world direction for every halfedge (frames may start at different
 // halfedges at boundary vertices; the world directions do not depend on that).
 TEST(ExtrinsicTangentBases, GeneralMeshesFollowTheManifoldRule) {

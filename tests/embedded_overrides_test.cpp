@@ -53,7 +53,7 @@ TEST(ExtrinsicOverrides, AgreeWithTheEdgeLengthFormulas) {
       elg->requireCornerAngles();
       elg->requireHalfedgeCotanWeights();
       elg->requireEdgeCotanWeights();
-      // SPEC §6.2: within 1e-6 of the edge-length versions (observed: 1e-14 on these meshes).
+      // within 1e-6 of the edge-length versions (observed: 1e-14 on these meshes).
       expectAgreement(s.mesh->faces(), g.faceAreas, elg->faceAreas, 1e-12);
       expectAgreement(s.mesh->corners(), g.cornerAngles, elg->cornerAngles, 1e-12);
       expectAgreement(s.mesh->halfedges(), g.halfedgeCotanWeights, elg->halfedgeCotanWeights, 1e-12);

@@ -354,7 +354,7 @@ TEST(ExtrinsicPrincipalDirections, FaceDirectionsUseTheFaceFrames) {
 }
 
 TEST(ExtrinsicPrincipalDirections, GeneralMeshesAgreeWithManifoldMeshes) {
-  // SPEC §0: computed on general meshes too. Expressed as a world direction through each mesh's
+  // docs/CONVENTIONS.md: computed on general meshes too. Expressed as a world direction through each mesh's
   // own vertex frame, the field is the same on both kinds of mesh.
   for (const TestMesh& m : {torus(3., 1., 24, 12), cylinder(1., 2., 10, 3), heightField(6, 6, saddleHeight)}) {
     MeshAndGeometry gm = build(m, false), mm = build(m, true);

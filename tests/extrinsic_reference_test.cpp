@@ -1,7 +1,7 @@
 // The extrinsic and embedded quantities and VertexPositionGeometry's immediates against the
 // geometry-central dumps in tests/data/reference, on every real mesh in both mesh modes: values to
 // a relative 1e-8 (full dumps) or matching statistics (summary dumps), NaN where the reference has
-// NaN, and a throw wherever the reference throws. The deliberate differences of SPEC §0 and
+// NaN, and a throw wherever the reference throws. The deliberate differences of docs/CONVENTIONS.md and
 // docs/CONVENTIONS.md are checked the meshq way instead.
 
 #include "extrinsic_test_helpers.h"
@@ -329,7 +329,7 @@ void checkMesh(const std::string& name, bool manifold, const ReferenceDump& ref,
   // Tangent-space quantities. Manifold meshes: as the reference, except at vertices touching a
   // polygon, where the reference's frames skip edges (meshq's vertex frames handle polygons) and
   // the face bases of polygons, which meshq defines and the reference refuses. General meshes: the
-  // reference throws or uses arbitrary frames (SPEC §0); meshq's values equal the manifold mesh's
+  // reference throws or uses arbitrary frames (docs/CONVENTIONS.md); meshq's values equal the manifold mesh's
   // where the frames coincide — every face, and every vertex with no boundary edge.
   Computed directions = cached([&] { g.requireVertexPrincipalCurvatureDirections(); }, mesh.vertices(),
                                g.vertexPrincipalCurvatureDirections);

@@ -1,7 +1,7 @@
 // Element enumeration and topology of every real mesh against the reference dumps: the same
 // halfedge, edge, face and boundary-loop numbering, the same next/twin/sibling/vertex/face arrays,
 // the same v/e/f/bl.halfedge() choices and vertex walks — tangent frames and matrix layouts
-// depend on all of it. Deliberate deviations (SPEC §0) are checked the meshq way.
+// depend on all of it. Deliberate deviations (docs/CONVENTIONS.md) are checked the meshq way.
 
 #include "reference_dump.h"
 #include "test_support.h"
@@ -85,11 +85,11 @@ void checkCountsAgainst(SurfaceMesh& mesh, const ReferenceDump& ref, const std::
   EXPECT_EQ(mesh.isOriented(), ref.count("isOriented") != 0);
   if (mesh.usesImplicitTwin()) {
     EXPECT_EQ(mesh.eulerCharacteristic(), ref.count("eulerCharacteristic"));
-    // Capacities equal the counts on manifold meshes (general meshes: SPEC §0 allows exact sizes).
+    // Capacities equal the counts on manifold meshes (general meshes: docs/CONVENTIONS.md allows exact sizes).
     EXPECT_EQ((long long)mesh.nHalfedgesCapacity(), ref.count("nHalfedgesCapacity"));
     EXPECT_EQ((long long)mesh.nEdgesCapacity(), ref.count("nEdgesCapacity"));
     EXPECT_EQ((long long)mesh.nFacesCapacity(), ref.count("nFacesCapacity"));
-    // The reference's genus is wrong with boundary (SPEC §0); it is right on closed meshes.
+    // The reference's genus is wrong with boundary (docs/CONVENTIONS.md); it is right on closed meshes.
     if (!mesh.hasBoundary() && mesh.nConnectedComponents() == 1) EXPECT_EQ(mesh.genus(), ref.count("genus"));
     EXPECT_EQ((long long)mesh.nConnectedComponents(), ref.count("nConnectedComponents"));
   }

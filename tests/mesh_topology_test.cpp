@@ -148,11 +148,11 @@ TEST(MeshTopology, PlanarGridWithBoundary) {
   EXPECT_EQ(mesh.boundaryLoop(0).degree(), 10u);
 }
 TEST(MeshTopology, AnnulusHasGenusZero) {
-  // The reference gives genus −1 here (SPEC §0); meshq gives the true genus.
+  // The reference gives genus −1 here (docs/CONVENTIONS.md); meshq gives the true genus.
   checkBothModes(annulus(1., 2., 8, 2), {24, 56, 32, 2, 0, 1, 2});
 }
 TEST(MeshTopology, SeveralComponents) {
-  // The reference counts a lone triangle on a general mesh as 3 components (SPEC §0).
+  // The reference counts a lone triangle on a general mesh as 3 components (docs/CONVENTIONS.md).
   checkBothModes(twoComponents(), {7, 9, 5, 4, 0, 2, 1});
   checkBothModes(singleTriangle(), {3, 3, 1, 2, 0, 1, 1});
 }
@@ -225,7 +225,7 @@ TEST(MeshTopology, PredicatesOnManifoldVertices) {
 
 TEST(MeshTopology, ManifoldWalkOrders) {
   // Exterior next() runs around the hole opposite to the faces: triangle (0,1,2) gives
-  // 1->0, 0->2, 2->1 (SPEC §3.2).
+  // 1->0, 0->2, 2->1 (docs/CONVENTIONS.md, Meshes).
   ManifoldSurfaceMesh tri(singleTriangle().polygons);
   for (Halfedge h : tri.exteriorHalfedges()) {
     size_t a = h.tailVertex().getIndex(), b = h.tipVertex().getIndex();

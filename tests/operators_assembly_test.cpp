@@ -1,5 +1,5 @@
 // Direct compressed assembly of the operators (src/operators/coupling_pattern.h): the same
-// matrices as a plain triplet assembly written from the definitions (SPEC §7.5), the same sparsity
+// matrices as a plain triplet assembly written from the definitions (docs/QUANTITIES.md, Operators), the same sparsity
 // pattern as Eigen's setFromTriplets (duplicates summed, zeros kept), and bitwise-identical
 // results for any thread count.
 

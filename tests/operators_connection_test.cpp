@@ -1,6 +1,6 @@
-// Connection Laplacians (SPEC §7.5): at vertices, at faces and at edge midpoints (Crouzeix–Raviart).
+// Connection Laplacians (docs/QUANTITIES.md, Operators): at vertices, at faces and at edge midpoints (Crouzeix–Raviart).
 // Checked for Hermitian symmetry, definiteness, flat surfaces (where they are the scalar operator
-// in a parallel frame), the curvature seen on the sphere, and general-mesh behaviour (SPEC §0).
+// in a parallel frame), the curvature seen on the sphere, and general-mesh behaviour (docs/CONVENTIONS.md).
 
 #include "operators_test_helpers.h"
 
@@ -154,7 +154,7 @@ TEST(OperatorsConnection, OnTheSphereTheVertexConnectionSpectrumApproachesTheRou
 }
 
 TEST(OperatorsConnection, GeneralMeshesMatchManifoldMeshesUpToTheChoiceOfFrames) {
-  // SPEC §0: on a general mesh meshq computes the vertex connection Laplacian (the reference
+  // docs/CONVENTIONS.md: on a general mesh meshq computes the vertex connection Laplacian (the reference
   // throws). Frames agree where v.halfedge() does; elsewhere they differ by a rotation per vertex,
   // so magnitudes and the spectrum agree.
   for (const TestMesh& surface : {icosphere(1), cylinder(1., 1.5, 9, 3), annulus(0.5, 1., 10, 2)}) {
@@ -188,7 +188,7 @@ TEST(OperatorsConnection, GeneralMeshesMatchManifoldMeshesUpToTheChoiceOfFrames)
 }
 
 TEST(OperatorsConnection, VertexConnectionLaplacianIsNaNExactlyWhereAVertexHasNoFrame) {
-  // Non-manifold vertices have no tangent frame (SPEC §0): the entries coupling them are NaN, the
+  // Non-manifold vertices have no tangent frame (docs/CONVENTIONS.md): the entries coupling them are NaN, the
   // diagonal stays Σ w_e, and the rows and columns of the framed vertices form a finite Hermitian
   // matrix. Manifold general meshes, boundary included, have no NaN at all.
   for (const TestMesh& surface : {bowtie(), hourglass(), nonManifoldFan(3), twoComponents(), cylinder(1., 1., 8, 2)}) {

@@ -1,4 +1,4 @@
-// Crouzeix–Raviart operators (SPEC §7.5): nonconforming P1 elements at edge midpoints.
+// Crouzeix–Raviart operators (docs/QUANTITIES.md, Operators): nonconforming P1 elements at edge midpoints.
 
 #include "operators_test_helpers.h"
 

@@ -1,4 +1,4 @@
-// DEC operators (SPEC §7.5): exterior derivatives and Hodge stars.
+// DEC operators (docs/QUANTITIES.md, Operators): exterior derivatives and Hodge stars.
 
 #include "operators_test_helpers.h"
 

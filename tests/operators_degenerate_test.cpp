@@ -1,6 +1,6 @@
 // Operators on degenerate and unusual input: zero-area and needle triangles, lone triangles,
 // several components. Nothing may crash; non-finite entries appear only where the formulas put
-// them (SPEC §7.2: cotan weights of a zero-area triangle are ±inf or NaN, ⋆2 = 1/A_f), i.e. only
+// them (docs/CONVENTIONS.md: cotan weights of a zero-area triangle are ±inf or NaN, ⋆2 = 1/A_f), i.e. only
 // in entries between elements of a degenerate face.
 
 #include "operators_test_helpers.h"

@@ -1,5 +1,5 @@
 // Linear-algebra helpers (numerical/linear_algebra_utilities.h) and Eigen views of mesh data
-// (utilities/eigen_interop_helpers.h), SPEC §1–§2.
+// (utilities/eigen_interop_helpers.h).
 
 #include "operators_test_helpers.h"
 

@@ -3,7 +3,7 @@
 // are compared entry by entry with the exact sparsity pattern, summaries by nnz and statistics;
 // a quantity the reference throws on throws here too, except the deviations of
 // docs/CONVENTIONS.md, which are checked the meshq way:
-// - vertexConnectionLaplacian on general meshes is computed (SPEC §0);
+// - vertexConnectionLaplacian on general meshes is computed (docs/CONVENTIONS.md);
 // - faceConnectionLaplacian on general meshes couples faces across two-sided edges only, where
 //   the reference writes NaN on boundary faces and an inconsistent cycle on non-manifold edges;
 // - d1 follows the halfedge orientation where two sides of an edge run the same way.
@@ -241,7 +241,7 @@ size_t checkGeometry(SurfaceMesh& mesh, IntrinsicGeometryInterface& geometry, co
     }
     ComplexSparse mine = computeOperator(geometry, name);
     if (computedByDeviation) {
-      // SPEC §0: compare with the manifold reference up to the frames (magnitudes, diagonal).
+      // docs/CONVENTIONS.md: compare with the manifold reference up to the frames (magnitudes, diagonal).
       if (!manifoldRef || !manifoldRef->matrices.count(key)) continue;
       ComplexSparse theirs = referenceMatrix(manifoldRef->matrices.at(key));
       if (!samePattern(mine, theirs)) {

@@ -1,4 +1,4 @@
-// Vertex operators: cotan Laplacian, lumped and Galerkin mass matrices (SPEC §7.5), checked
+// Vertex operators: cotan Laplacian, lumped and Galerkin mass matrices (docs/QUANTITIES.md, Operators), checked
 // against exact identities of P1 finite elements, analytic spectra and Poisson solutions.
 
 #include "operators_test_helpers.h"

@@ -80,7 +80,7 @@ TEST(PolygonConnectionLaplacian, EqualsTheTriangleOneBetweenInteriorVerticesOfAP
   EXPECT_GT(compared, 100u);
 }
 
-// meshq's frames on a general mesh follow the manifold rule (SPEC §0), so on a closed manifold
+// meshq's frames on a general mesh follow the manifold rule (docs/CONVENTIONS.md), so on a closed manifold
 // mesh both modes give the same matrix.
 TEST(PolygonConnectionLaplacian, GeneralAndManifoldModesAgreeOnClosedMeshes) {
   for (const TestMesh& m : {quadSphere(3), gableHouse(), torus(3., 1., 10, 6, false), icosphere(1)}) {

@@ -1,5 +1,5 @@
 // Every cached quantity of a VertexPositionGeometry on meshes with non-triangular faces: those whose
-// definition extends to polygons (SPEC §7 "Poly" column, §8) must compute finite values; the others
+// definition extends to polygons (docs/QUANTITIES.md) must compute finite values; the others
 // must throw a std::runtime_error naming the quantity and the first non-triangular face.
 
 #include "polygon_test_support.h"
@@ -57,7 +57,7 @@ struct Quantity {
         [](VertexPositionGeometry& g) { return finite(g.firstMember); }, OnPolygons::expected                         \
   }
 
-// In declaration order (SPEC §7, §8).
+// In declaration order (docs/QUANTITIES.md).
 std::vector<Quantity> everyQuantity() {
   return {
       MESHQ_QUANTITY(vertexIndices, VertexIndices, Works),

@@ -198,7 +198,7 @@ TEST(PolygonReferenceDumps, EveryFullDump) {
 }
 
 // Manifold mode: the reference's frames are meshq's. General mode: meshq builds its frames with
-// the manifold rule (SPEC §0), so on a mesh that is also manifold the general-mode result equals
+// the manifold rule (docs/CONVENTIONS.md), so on a mesh that is also manifold the general-mode result equals
 // the reference's manifold-mode one at every vertex whose v.halfedge() is the same side in both
 // modes (at boundary vertices M picks the side along the boundary, G the last corner's).
 TEST(PolygonReferenceDumps, ConnectionLaplacianUsesManifoldFramesInBothModes) {

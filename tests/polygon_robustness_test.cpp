@@ -167,7 +167,7 @@ TEST(PolygonRobustness, ZeroAreaFaceVirtualRefinementStaysFinite) {
 }
 
 // de Goes et al.'s operators divide by the face area and use the face normal (NaN for a zero-area
-// face, SPEC §7.7), as in the reference: NaN exactly on the pairs of the collapsed face's corners,
+// face, docs/CONVENTIONS.md), as in the reference: NaN exactly on the pairs of the collapsed face's corners,
 // finite elsewhere; the lumped mass is 0 at the corners only it touches, whose inverse is inf.
 TEST(PolygonRobustness, ZeroAreaFaceDeGoesNaNOnlyOnItsCorners) {
   forBothModes(squareWithCollapsedQuad(), [](SurfaceMesh&, VertexPositionGeometry& g) {

@@ -1,4 +1,4 @@
-// Vector2 / Vector3 semantics (SPEC §2).
+// Vector2 / Vector3 semantics (docs/CONVENTIONS.md).
 #include "geometrycentral/utilities/utilities.h"
 #include "geometrycentral/utilities/vector2.h"
 #include "geometrycentral/utilities/vector3.h"

@@ -1,6 +1,6 @@
 #pragma once
 // The bare baseline for ManifoldSurfaceMesh construction: halfedge arrays in meshq's numbering
-// (SPEC §3.2) built from a flat polygon list with plain int arrays.
+// (docs/CONVENTIONS.md, Meshes) built from a flat polygon list with plain int arrays.
 
 #include "bare/bare_mesh.h"
 #include "plain_mesh_files.h"

@@ -4,7 +4,7 @@
 // practical limit a kernel is measured against (single-threaded, as the targets ask).
 //
 // BareMesh is the connectivity of a triangle ManifoldSurfaceMesh copied into int arrays in meshq's
-// numbering (SPEC §3.2), so every bare result is laid out like the meshq quantity it mirrors:
+// numbering (docs/CONVENTIONS.md, Meshes), so every bare result is laid out like the meshq quantity it mirrors:
 // twin(h) = h ^ 1, edge(h) = h / 2, e.halfedge() = 2e, corner index = halfedge index.
 
 #include "bench_api.h"

@@ -1,4 +1,4 @@
-// The intrinsic sparse operators (SPEC §7.5), assembled straight into compressed columns.
+// The intrinsic sparse operators (docs/QUANTITIES.md, Operators), assembled straight into compressed columns.
 #include "bare/bare_csc_assembly.h"
 #include "bare/bare_kernels.h"
 #include "bare/bare_math.h"

@@ -1,4 +1,4 @@
-// The polygon-mesh operators (SPEC §8) on triangle meshes: per-face 3×3 matrices in fixed-size
+// The polygon-mesh operators (docs/QUANTITIES.md) on triangle meshes: per-face 3×3 matrices in fixed-size
 // arrays (first pass), then direct compressed-column assembly (second pass).
 #include "bare/bare_csc_assembly.h"
 #include "bare/bare_kernels.h"

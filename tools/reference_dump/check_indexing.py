@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Check SPEC §3.2/§3.6 indexing rules against full connectivity dumps.
+"""Check the numbering rules of docs/CONVENTIONS.md (Meshes) indexing rules against full connectivity dumps.
 usage: check_indexing.py <mesh file> <full dump file>"""
 import struct, sys, os
 

@@ -1,9 +1,11 @@
 #!/bin/bash
-# Runs the geometry-central dumper over all shared meshes. Usage: run_all.sh <outdir>
+# Runs the geometry-central dumper over all shared meshes (README.md beside this file).
+# Usage: GCDUMP=<gcdump binary> [MESHES=<mesh dir>] run_all.sh [outdir]
 set -u
-OUT=${1:-/work/main/tests/data/reference}
-BIN=${GCDUMP:-/work/ref/dump/build/gcdump}
-M=/work/shared/meshes
+HERE=$(cd "$(dirname "$0")" && pwd)
+OUT=${1:-$HERE/../../tests/data/reference}
+BIN=${GCDUMP:?set GCDUMP to the gcdump binary (see README.md)}
+M=${MESHES:-$HERE/../../../shared/meshes}
 # full dumps in both modes; FULL_MANIFOLD_ONLY get a full dump only in manifold mode (size budget)
 FULL="tet cat_head dodecahedron_poly platonic_shelf moebius hourglass_ico triple_vierbein fan3 stl_box_ascii stl_box_binary"
 FULL_MANIFOLD_ONLY="bob_small sphere_small"
