@@ -19,8 +19,8 @@
 //                 everything computed from lengths needs triangles;
 //   definition  one line: the formula and its convention (ASCII or UTF-8).
 // Notation: p_v positions, ℓ_e edge lengths, A_f face areas, A*_v vertex dual areas, θ_c corner
-// angles, w cotan weights, n_f / N_v unit face / vertex normals; curvatures are integrated unless the
-// row says pointwise; Vector2 values are complex numbers x + iy.
+// angles, w cotan weights, β_e dihedral angles, n_f / N_v unit face / vertex normals; curvatures are
+// integrated unless the row says pointwise; Vector2 values are complex numbers x + iy.
 //
 // The lists are per interface, in declaration order (which is also the order in which
 // refreshQuantities() recomputes); MESHQ_QUANTITIES lists them all, base first.

@@ -17,6 +17,16 @@ namespace {
 
 const char* facesName(const QuantityInfo& q) { return q.trianglesOnly ? "triangles" : "any"; }
 
+// A definition as a Markdown table cell: '|' (norms) escaped.
+std::string markdownCell(const std::string& text) {
+  std::string cell;
+  for (char ch : text) {
+    if (ch == '|') cell += '\\';
+    cell += ch;
+  }
+  return cell;
+}
+
 void printTable() {
   size_t nameWidth = 0;
   for (const QuantityInfo& q : quantityRegistry()) nameWidth = std::max(nameWidth, q.name.size());
@@ -48,8 +58,8 @@ void printMarkdown() {
                "\"faces: triangles\" means the quantity throws on a mesh with a non-triangular face; on\n"
                "`EdgeLengthGeometry` everything computed from lengths needs triangles. Notation: p_v positions,\n"
                "ℓ_e edge lengths, A_f face areas, A*_v vertex dual areas, θ_c corner angles, w cotan weights,\n"
-               "n_f / N_v unit face / vertex normals; Vector2 values are complex numbers x + iy. Conventions and\n"
-               "the differences from geometry-central: [CONVENTIONS.md](CONVENTIONS.md).\n";
+               "β_e dihedral angles, n_f / N_v unit face / vertex normals; Vector2 values are complex numbers\n"
+               "x + iy. Conventions and the differences from geometry-central: [CONVENTIONS.md](CONVENTIONS.md).\n";
   std::string group;
   for (const QuantityInfo& q : quantityRegistry()) {
     if (q.group != group) {
@@ -59,7 +69,7 @@ void printMarkdown() {
                 << "| --- | --- | --- | --- | --- |\n";
     }
     std::cout << "| `" << q.name << "` | " << elementName(q.element) << " | " << valueTypeName(q.valueType) << " | "
-              << facesName(q) << " | " << q.definition << " |\n";
+              << facesName(q) << " | " << markdownCell(q.definition) << " |\n";
   }
 }
 
