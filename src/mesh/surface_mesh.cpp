@@ -236,8 +236,8 @@ int SurfaceMesh::genus() const {
   int nBoundaryCurves = static_cast<int>(nBoundaryLoopsCount);
   if (!useImplicitTwinFlag) {
     // Pieces of the boundary-edge graph stand in for boundary loops.
-    DisjointSets sets(nVerticesIndexSize());
-    std::vector<char> onBoundary(nVerticesIndexSize(), 0);
+    DisjointSets sets(vertexIndexSize());
+    std::vector<char> onBoundary(vertexIndexSize(), 0);
     for (Edge e : self.edges()) {
       if (!e.isBoundary()) continue;
       size_t a = e.firstVertex().getIndex(), b = e.secondVertex().getIndex();
@@ -254,7 +254,7 @@ int SurfaceMesh::genus() const {
 
 size_t SurfaceMesh::nConnectedComponents() const {
   SurfaceMesh& self = const_cast<SurfaceMesh&>(*this);
-  DisjointSets sets(nVerticesIndexSize());
+  DisjointSets sets(vertexIndexSize());
   for (Edge e : self.edges()) sets.merge(e.firstVertex().getIndex(), e.secondVertex().getIndex());
   size_t n = 0;
   for (Vertex v : self.vertices()) n += sets.find(v.getIndex()) == v.getIndex() ? 1 : 0;

@@ -75,12 +75,12 @@ public:
   size_t nFacesCapacity() const { return nFacesFillCount; }
   size_t nBoundaryLoopsCapacity() const { return nBoundaryLoopsFillCount; }
   // 1 + the largest raw index in use.
-  size_t nHalfedgesIndexSize() const { return heNextArr.size(); }
-  size_t nCornersIndexSize() const { return heNextArr.size(); }
-  size_t nVerticesIndexSize() const { return vHalfedgeArr.size(); }
-  size_t nEdgesIndexSize() const { return nEdgesCapacityCount; }
-  size_t nFacesIndexSize() const { return nFacesFillCount; }
-  size_t nBoundaryLoopsIndexSize() const { return nBoundaryLoopsFillCount; }
+  size_t halfedgeIndexSize() const { return heNextArr.size(); }
+  size_t cornerIndexSize() const { return heNextArr.size(); }
+  size_t vertexIndexSize() const { return vHalfedgeArr.size(); }
+  size_t edgeIndexSize() const { return nEdgesCapacityCount; }
+  size_t faceIndexSize() const { return nFacesFillCount; }
+  size_t boundaryLoopIndexSize() const { return nBoundaryLoopsFillCount; }
 
   // ---- Properties.
   virtual bool hasBoundary(); // G: O(E) scan; M: nBoundaryLoops() > 0

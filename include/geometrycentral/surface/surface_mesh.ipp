@@ -386,18 +386,18 @@ inline bool BoundaryLoopRangeF::elementOkay(const SurfaceMesh& mesh, size_t ind)
   return mesh.fHalfedgeArr[mesh.boundaryLoopIndToFaceInd(ind)] != INVALID_IND;
 }
 
-inline VertexSet SurfaceMesh::vertices() { return VertexSet(this, 0, nVerticesIndexSize()); }
-inline HalfedgeSet SurfaceMesh::halfedges() { return HalfedgeSet(this, 0, nHalfedgesIndexSize()); }
+inline VertexSet SurfaceMesh::vertices() { return VertexSet(this, 0, vertexIndexSize()); }
+inline HalfedgeSet SurfaceMesh::halfedges() { return HalfedgeSet(this, 0, halfedgeIndexSize()); }
 inline HalfedgeInteriorSet SurfaceMesh::interiorHalfedges() {
-  return HalfedgeInteriorSet(this, 0, nHalfedgesIndexSize());
+  return HalfedgeInteriorSet(this, 0, halfedgeIndexSize());
 }
 inline HalfedgeExteriorSet SurfaceMesh::exteriorHalfedges() {
-  return HalfedgeExteriorSet(this, 0, nHalfedgesIndexSize());
+  return HalfedgeExteriorSet(this, 0, halfedgeIndexSize());
 }
-inline CornerSet SurfaceMesh::corners() { return CornerSet(this, 0, nHalfedgesIndexSize()); }
-inline EdgeSet SurfaceMesh::edges() { return EdgeSet(this, 0, nEdgesIndexSize()); }
-inline FaceSet SurfaceMesh::faces() { return FaceSet(this, 0, nFacesIndexSize()); }
-inline BoundaryLoopSet SurfaceMesh::boundaryLoops() { return BoundaryLoopSet(this, 0, nBoundaryLoopsIndexSize()); }
+inline CornerSet SurfaceMesh::corners() { return CornerSet(this, 0, halfedgeIndexSize()); }
+inline EdgeSet SurfaceMesh::edges() { return EdgeSet(this, 0, edgeIndexSize()); }
+inline FaceSet SurfaceMesh::faces() { return FaceSet(this, 0, faceIndexSize()); }
+inline BoundaryLoopSet SurfaceMesh::boundaryLoops() { return BoundaryLoopSet(this, 0, boundaryLoopIndexSize()); }
 
 inline Vertex SurfaceMesh::vertex(size_t index) { return Vertex(this, index); }
 inline Halfedge SurfaceMesh::halfedge(size_t index) { return Halfedge(this, index); }
@@ -475,17 +475,17 @@ template <>
 inline size_t elementCapacity<surface::BoundaryLoop>(const surface::SurfaceMesh* m) { return m->nBoundaryLoopsCapacity(); }
 
 template <>
-inline size_t elementIndexSize<surface::Vertex>(const surface::SurfaceMesh* m) { return m->nVerticesIndexSize(); }
+inline size_t elementIndexSize<surface::Vertex>(const surface::SurfaceMesh* m) { return m->vertexIndexSize(); }
 template <>
-inline size_t elementIndexSize<surface::Halfedge>(const surface::SurfaceMesh* m) { return m->nHalfedgesIndexSize(); }
+inline size_t elementIndexSize<surface::Halfedge>(const surface::SurfaceMesh* m) { return m->halfedgeIndexSize(); }
 template <>
-inline size_t elementIndexSize<surface::Corner>(const surface::SurfaceMesh* m) { return m->nCornersIndexSize(); }
+inline size_t elementIndexSize<surface::Corner>(const surface::SurfaceMesh* m) { return m->cornerIndexSize(); }
 template <>
-inline size_t elementIndexSize<surface::Edge>(const surface::SurfaceMesh* m) { return m->nEdgesIndexSize(); }
+inline size_t elementIndexSize<surface::Edge>(const surface::SurfaceMesh* m) { return m->edgeIndexSize(); }
 template <>
-inline size_t elementIndexSize<surface::Face>(const surface::SurfaceMesh* m) { return m->nFacesIndexSize(); }
+inline size_t elementIndexSize<surface::Face>(const surface::SurfaceMesh* m) { return m->faceIndexSize(); }
 template <>
-inline size_t elementIndexSize<surface::BoundaryLoop>(const surface::SurfaceMesh* m) { return m->nBoundaryLoopsIndexSize(); }
+inline size_t elementIndexSize<surface::BoundaryLoop>(const surface::SurfaceMesh* m) { return m->boundaryLoopIndexSize(); }
 
 template <>
 inline bool elementIsLive<surface::Vertex>(const surface::SurfaceMesh* m, size_t i) { return surface::VertexRangeF::elementOkay(*m, i); }
