@@ -2,6 +2,9 @@
 
 #include "geometrycentral/surface/edge_length_geometry.h"
 
+#include <stdexcept>
+#include <string>
+
 namespace geometrycentral {
 namespace surface {
 
@@ -29,6 +32,10 @@ void EdgeLengthGeometry::computeEdgeLengths() {} // the input itself
 std::unique_ptr<EdgeLengthGeometry> EdgeLengthGeometry::copy() { return reinterpretTo(mesh); }
 
 std::unique_ptr<EdgeLengthGeometry> EdgeLengthGeometry::reinterpretTo(SurfaceMesh& targetMesh) {
+  if (targetMesh.nEdges() != mesh.nEdges())
+    throw std::invalid_argument("EdgeLengthGeometry::reinterpretTo: the target mesh has " +
+                                std::to_string(targetMesh.nEdges()) + " edges, this geometry's mesh " +
+                                std::to_string(mesh.nEdges()));
   return std::unique_ptr<EdgeLengthGeometry>(new EdgeLengthGeometry(targetMesh, inputEdgeLengths.reinterpretTo(targetMesh)));
 }
 

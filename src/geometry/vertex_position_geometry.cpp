@@ -2,6 +2,9 @@
 
 #include "geometrycentral/surface/vertex_position_geometry.h"
 
+#include <stdexcept>
+#include <string>
+
 namespace geometrycentral {
 namespace surface {
 
@@ -29,6 +32,10 @@ void VertexPositionGeometry::computeVertexPositions() {} // the input itself
 std::unique_ptr<VertexPositionGeometry> VertexPositionGeometry::copy() { return reinterpretTo(mesh); }
 
 std::unique_ptr<VertexPositionGeometry> VertexPositionGeometry::reinterpretTo(SurfaceMesh& targetMesh) {
+  if (targetMesh.nVertices() != mesh.nVertices())
+    throw std::invalid_argument("VertexPositionGeometry::reinterpretTo: the target mesh has " +
+                                std::to_string(targetMesh.nVertices()) + " vertices, this geometry's mesh " +
+                                std::to_string(mesh.nVertices()));
   return std::unique_ptr<VertexPositionGeometry>(
       new VertexPositionGeometry(targetMesh, inputVertexPositions.reinterpretTo(targetMesh)));
 }

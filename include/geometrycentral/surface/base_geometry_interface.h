@@ -11,6 +11,7 @@
 #include "geometrycentral/surface/surface_mesh.h"
 #include "geometrycentral/utilities/dependent_quantity.h"
 
+#include <memory>
 #include <mutex>
 #include <vector>
 
@@ -34,6 +35,14 @@ public:
   virtual void refreshQuantities();
   // Frees every computed quantity that is not required.
   virtual void purgeQuantities();
+
+  // A new geometry of the same realization on targetMesh, holding the same input (positions or
+  // edge lengths; no cached quantities): VertexPositionGeometry::reinterpretTo or
+  // EdgeLengthGeometry::reinterpretTo, whichever this object is (the realizations' own methods,
+  // which hide this one, return their own type). targetMesh must have the same index layout
+  // (e.g. mesh.copy()); throws std::invalid_argument if its element counts differ, and
+  // std::logic_error for any other subclass. (Declared but never defined in the reference.)
+  std::unique_ptr<BaseGeometryInterface> reinterpretTo(SurfaceMesh& targetMesh);
 
 protected:
   // Every quantity node, in declaration order (base, intrinsic, extrinsic, embedded).

@@ -70,6 +70,7 @@ public:
 
   // Buffer sizes (what MeshData allocates); equal to the counts after construction.
   size_t nHalfedgesCapacity() const { return heNextArr.size(); }
+  size_t nCornersCapacity() const { return heNextArr.size(); } // corners share the halfedge buffers
   size_t nVerticesCapacity() const { return vHalfedgeArr.size(); }
   size_t nEdgesCapacity() const { return nEdgesCapacityCount; }
   size_t nFacesCapacity() const { return nFacesFillCount; }

@@ -2,6 +2,8 @@
 // Vector2: a POD 2D vector that doubles as a complex number x + iy.
 // Products and quotients of two Vector2 are complex products and quotients.
 
+#include "geometrycentral/utilities/vector3.h"
+
 #include <cmath>
 #include <complex>
 #include <functional>
@@ -112,6 +114,8 @@ inline bool isDefined(const Vector2& v) { return v.isDefined(); }
 inline double sum(const Vector2& v) { return v.x + v.y; }
 // The scalar uₓv_y − u_yvₓ.
 inline double cross(const Vector2& u, const Vector2& v) { return u.x * v.y - u.y * v.x; }
+// (0, 0, uₓv_y − u_yvₓ): the cross product of u and v read as vectors of the plane z = 0.
+inline Vector3 cross3(const Vector2& u, const Vector2& v) { return Vector3{0., 0., cross(u, v)}; }
 // Unsigned angle in [0, π].
 inline double angle(const Vector2& u, const Vector2& v) {
   double c = dot(unit(u), unit(v));
