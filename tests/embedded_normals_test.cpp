@@ -304,9 +304,11 @@ TEST(ExtrinsicTangentBases, GeneralMeshesFollowTheManifoldRule) {
   }
 }
 
-TEST(ExtrinsicTangentBases, GeneralMeshesGiveNaNWhereTheVertexHasNoFrame) {
+TEST(ExtrinsicTangentBases, GeneralMeshesUseTheNormalsBasisWhereTheVertexHasNoFrame) {
   // Vertices without one consistently oriented fan: the bowtie's shared vertex, the ends of the
-  // fan's three-face edge, the hourglass apex, the corners of the tetrahedron's flipped face.
+  // fan's three-face edge, the hourglass apex, the corners of the tetrahedron's flipped face. The
+  // intrinsic frame (and so the principal directions) is NaN there; the tangent basis is the
+  // normal's buildTangentBasis(), and elsewhere it is unchanged (the manifold rule).
   struct Case {
     TestMesh mesh;
     std::vector<size_t> withoutFrame;
@@ -317,11 +319,17 @@ TEST(ExtrinsicTangentBases, GeneralMeshesGiveNaNWhereTheVertexHasNoFrame) {
     VertexPositionGeometry& g = *s.geometry;
     g.requireVertexTangentBasis();
     g.requireVertexPrincipalCurvatureDirections();
+    g.requireVertexNormals();
     for (Vertex v : s.mesh->vertices()) {
       bool hasFrame = std::find(c.withoutFrame.begin(), c.withoutFrame.end(), v.getIndex()) == c.withoutFrame.end();
-      EXPECT_EQ(g.vertexTangentBasis[v][0].isDefined(), hasFrame) << v;
-      EXPECT_EQ(g.vertexTangentBasis[v][1].isDefined(), hasFrame) << v;
       EXPECT_EQ(g.vertexPrincipalCurvatureDirections[v].isDefined(), hasFrame) << v;
+      ASSERT_TRUE(g.vertexNormals[v].isFinite()) << v;
+      expectOrthonormalRightHanded(g.vertexTangentBasis[v], g.vertexNormals[v], 1e-14);
+      if (!hasFrame) {
+        std::array<Vector3, 2> expected = g.vertexNormals[v].buildTangentBasis();
+        EXPECT_EQ(g.vertexTangentBasis[v][0], expected[0]) << v;
+        EXPECT_EQ(g.vertexTangentBasis[v][1], expected[1]) << v;
+      }
     }
   }
 }

@@ -160,9 +160,10 @@ TEST(ExtrinsicDegenerate, NonManifoldAndNonOrientableMeshesComputeWithoutCrashin
     for (Vertex v : s.mesh->vertices()) {
       EXPECT_TRUE(std::isfinite(g.vertexMeanCurvatures[v]));
       EXPECT_TRUE(g.vertexDualMeanCurvatureNormals[v].isFinite());
-      // Where the vertex has a frame the tangent quantities are finite, elsewhere NaN.
+      // Where the vertex has a frame the intrinsic tangent quantities are finite, elsewhere NaN;
+      // the tangent basis is finite everywhere (built from the normal where there is no frame).
       bool frame = g.vertexPrincipalCurvatureDirections[v].isDefined();
-      EXPECT_EQ(g.vertexTangentBasis[v][0].isDefined(), frame);
+      EXPECT_TRUE(g.vertexTangentBasis[v][0].isFinite() && g.vertexTangentBasis[v][1].isFinite());
       if (frame) EXPECT_TRUE(g.vertexPrincipalCurvatureDirections[v].isFinite());
     }
   }
@@ -173,9 +174,9 @@ TEST(ExtrinsicDegenerate, MoebiusStripFramesExistAwayFromTheSeam) {
   // seam (where the listed orientations disagree) have no frame; the others do.
   MeshAndGeometry s = build(mobiusStrip(12, 3), false);
   VertexPositionGeometry& g = *s.geometry;
-  g.requireVertexTangentBasis();
+  g.requireVertexPrincipalCurvatureDirections();
   size_t withFrame = 0, without = 0;
-  for (Vertex v : s.mesh->vertices()) (g.vertexTangentBasis[v][0].isDefined() ? withFrame : without)++;
+  for (Vertex v : s.mesh->vertices()) (g.vertexPrincipalCurvatureDirections[v].isDefined() ? withFrame : without)++;
   EXPECT_GT(withFrame, 0u);
   EXPECT_GT(without, 0u);
 }

@@ -88,8 +88,8 @@ void EmbeddedGeometryInterface::computeFaceTangentBasis() {
                                 faceTangentBasis.raw().data());
 }
 
-// The vertex frame of halfedgeVectorsInVertex on every mesh (on a general mesh, NaN where that
-// frame is undefined). The reference uses arbitrary frames on general meshes.
+// The vertex frame of halfedgeVectorsInVertex on every mesh; on a general mesh, where that frame
+// is undefined, N.buildTangentBasis() (the reference's frame on every vertex of a general mesh).
 void EmbeddedGeometryInterface::computeVertexTangentBasis() {
   vertexPositionsQ.ensureHave();
   vertexNormalsQ.ensureHave();

@@ -36,7 +36,10 @@ public:
   GC_DECLARE_QUANTITY(VertexData<Vector3>, vertexNormals, VertexNormals)
   // (X, Y) with X along f.halfedge() projected into the face, Y = n × X.
   GC_DECLARE_QUANTITY(FaceData<TangentBasis>, faceTangentBasis, FaceTangentBasis)
-  // (X, Y) with X ≈ v.halfedge() projected onto the tangent plane, Y = N × X.
+  // (X, Y) with X ≈ v.halfedge() projected onto the tangent plane, Y = N × X: the frame of
+  // halfedgeVectorsInVertex. Always orthonormal and orthogonal to the vertex normal, X × Y = N: at a
+  // vertex without that frame (non-manifold or inconsistently oriented, general meshes) it is
+  // N.buildTangentBasis(), as in the reference, which does not follow v.halfedge().
   GC_DECLARE_QUANTITY(VertexData<TangentBasis>, vertexTangentBasis, VertexTangentBasis)
   // ½ L P: ≈ H A* n, outward on convex shapes (triangles).
   GC_DECLARE_QUANTITY(VertexData<Vector3>, vertexDualMeanCurvatureNormals, VertexDualMeanCurvatureNormals)

@@ -31,16 +31,17 @@ Vector3 turnBack(const Vector3& u, const Vector3& n, const Vector2& z, double zN
 } // namespace
 
 // The sums of the X estimates are a serial scatter in halfedge order (sequential, the same order
-// for any thread count), accumulated in X's slot; then each vertex finishes its own basis.
+// for any thread count), accumulated in X's slot, while Y's slot marks a vertex without a frame
+// (undefined); then each vertex finishes its own basis.
 void vertexTangentBasesFromVertexVectors(const MeshView& m, const Vector3* positions, const Vector3* vertexNormals,
                                          const Vector2* halfedgeVectorsInVertex, const double* cornerScaledAngles,
                                          TangentBasis3* bases) {
-  for (size_t v = 0; v < m.nVertices; v++) bases[v][0] = Vector3::zero();
+  for (size_t v = 0; v < m.nVertices; v++) bases[v] = {{Vector3::zero(), Vector3::zero()}};
   for (size_t h = 0; h < m.nHalfedges; h++) {
     const size_t v = m.tail(h);
     const Vector2& z = halfedgeVectorsInVertex[h];
     if (!z.isDefined()) {
-      bases[v][0] = Vector3::undefined();
+      bases[v][1] = Vector3::undefined();
       continue;
     }
     const double r = z.norm();
@@ -57,6 +58,10 @@ void vertexTangentBasesFromVertexVectors(const MeshView& m, const Vector3* posit
   }
   MESHQ_PARALLEL_FOR(m.nVertices)
   for (size_t v = 0; v < m.nVertices; v++) {
+    if (!bases[v][1].isDefined()) {
+      bases[v] = vertexNormals[v].buildTangentBasis(); // no frame at v
+      continue;
+    }
     const Vector3 basisX = unit(bases[v][0]);
     bases[v] = {{basisX, cross(vertexNormals[v], basisX)}};
   }

@@ -26,7 +26,11 @@ void faceTangentBasesFromPositions(const MeshView& m, const Vector3* positions, 
 // that edge is added with the angle one corner past its neighbour, z·e^{iθ̃}. The same edges with
 // the same angles thus enter on both mesh kinds, and the basis is the manifold one, turned with
 // the frame. The turn uses cos φ = x/|z|, sin φ = y/|z|, without trigonometric calls. Zero-length
-// edges add nothing; an undefined z_h (no tangent space at v) makes the basis undefined.
+// edges add nothing.
+// A vertex without a frame (an undefined z_h: non-manifold or inconsistently oriented, general
+// meshes only) gets N.buildTangentBasis() instead, the reference's construction on general meshes:
+// t = (1, 0, 0), or (0, 1, 0) when |t·N| > 0.9; X = unit(t × N), Y = unit(N × X). It is orthonormal
+// with X × Y = N, but not tied to any halfedge (z_h stays undefined there); NaN only if N is.
 void vertexTangentBasesFromVertexVectors(const MeshView& m, const Vector3* positions, const Vector3* vertexNormals,
                                          const Vector2* halfedgeVectorsInVertex, const double* cornerScaledAngles,
                                          TangentBasis3* bases);
