@@ -140,7 +140,8 @@
   X(Cached, FaceData<TangentBasis>, faceTangentBasis, FaceTangentBasis, Embedded, Any,                                 \
     "orthonormal (X, Y): X along f.halfedge() projected into the face, Y = n_f × X")                                   \
   X(Cached, VertexData<TangentBasis>, vertexTangentBasis, VertexTangentBasis, Embedded, Any,                           \
-    "orthonormal (X, Y): X ≈ v.halfedge() projected onto the tangent plane, Y = N_v × X")                              \
+    "orthonormal (X, Y), Y = N_v × X: X ≈ v.halfedge() projected onto the tangent plane where the vertex has a "      \
+    "frame, else N_v.buildTangentBasis()")                                                                             \
   X(Cached, VertexData<Vector3>, vertexDualMeanCurvatureNormals, VertexDualMeanCurvatureNormals, Embedded, Triangles,  \
     "½ L p ≈ H A* N, outward on convex shapes")                                                                        \
   X(Cached, RealSparse, simplePolygonLaplacian, SimplePolygonLaplacian, Polygon, Any,                                  \
