@@ -171,6 +171,50 @@ TEST_F(CliInfo, IcosphereCountsAreaAndGaussBonnetMatchTheLibrary) {
   }
 }
 
+// --format reads a file whatever its name, and "-" reads standard input (which needs --format):
+// the same mesh as from the named file, so the same report and the same exported values.
+TEST_F(CliInfo, FormatOptionAndStandardInputReadTheSameMesh) {
+  std::string obj = dir.path("icosphere.obj"), unnamed = dir.path("icosphere.mesh"), ply = dir.path("icosphere.ply");
+  TestMesh sphere = meshq_test::icosphere(2);
+  writeObj(obj, sphere);
+  writeObj(unnamed, sphere);
+  {
+    auto [mesh, geometry] = readSurfaceMesh(obj);
+    writeSurfaceMesh(*mesh, *geometry, ply); // binary PLY, so standard input is read as bytes
+  }
+  CliResult reference = runCli({"info", obj, "--quiet"});
+  ASSERT_TRUE(succeeded(reference));
+  std::string counts = reportLine(reference.out, "elements"), area = reportLine(reference.out, "area");
+  const std::vector<std::pair<std::vector<std::string>, std::string>> runs = {
+      {{"info", unnamed, "--format", "obj", "--quiet"}, "/dev/null"},
+      {{"info", "-", "--format", "obj", "--quiet"}, obj},
+      {{"info", "-", "--format", "ply", "--manifold", "--quiet"}, ply},
+  };
+  for (const auto& run : runs) {
+    CliResult r = runCli(run.first, CliLaunch{run.second, {}});
+    ASSERT_TRUE(succeeded(r)) << run.first[1];
+    EXPECT_EQ(reportLine(r.out, "elements"), counts);
+    EXPECT_EQ(reportLine(r.out, "area"), area);
+  }
+  CliResult fromStdin = runCli({"info", "-", "--format", "obj"}, CliLaunch{obj, {}});
+  EXPECT_NE(reportLine(fromStdin.out, "surface").find("<stdin>"), std::string::npos);
+
+  std::string a = dir.path("a.csv"), b = dir.path("b.csv");
+  ASSERT_TRUE(succeeded(runCli({"compute", obj, "-q", "vertexNormals,vertexDualAreas", "-o", a, "--quiet"})));
+  ASSERT_TRUE(succeeded(runCli({"compute", "-", "--format", "ply", "-q", "vertexNormals,vertexDualAreas", "-o", b,
+                                "--quiet"},
+                               CliLaunch{ply, {}})));
+  EXPECT_EQ(readFile(a), readFile(b));
+
+  // Without --format, standard input is refused with the option to use; a reader error names <stdin>.
+  CliResult r = runCli({"info", "-"}, CliLaunch{obj, {}});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("standard input (-) needs --format obj|ply|off|stl"), std::string::npos) << r.err;
+  r = runCli({"info", "-", "--format", "ply"}, CliLaunch{obj, {}});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("<stdin>"), std::string::npos) << r.err;
+}
+
 TEST_F(CliInfo, BoundaryLoopsAndGaussBonnetWithGeodesicCurvature) {
   std::string path = dir.path("annulus.obj");
   writeObj(path, meshq_test::annulus(0.5, 1., 24, 4));
@@ -207,6 +251,34 @@ TEST_F(CliInfo, PolygonAndNonManifoldMeshesAreReportedWithoutFailing) {
   ASSERT_TRUE(succeeded(r));
   EXPECT_NE(reportLine(r.out, "topology").find("non-manifold"), std::string::npos);
   EXPECT_NE(r.out.find("not expected to hold on a non-manifold mesh"), std::string::npos);
+}
+
+// Numbers that are not what their name promises carry a word of why: the genus of a non-manifold
+// mesh, the Gauss-Bonnet sum with zero-area faces. The timings cover every step of the report.
+TEST_F(CliInfo, CaveatsWhereANumberIsNotWhatItsNameSays) {
+  std::string fan = dir.path("fan.obj"), tet = dir.path("tet.obj"), squashed = dir.path("squashed.obj");
+  writeObj(fan, meshq_test::nonManifoldFan(5));
+  writeObj(tet, meshq_test::tetrahedron());
+  // A closed tetrahedron whose vertex 3 sits on vertex 2: the two faces with both are of zero area.
+  TestMesh coincident;
+  coincident.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 1, 0}};
+  coincident.polygons = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {2, 0, 3}};
+  writeObj(squashed, coincident);
+
+  CliResult r = runCli({"info", fan});
+  ASSERT_TRUE(succeeded(r));
+  EXPECT_NE(r.out.find("a non-manifold mesh is not a surface, so it has no genus"), std::string::npos) << r.out;
+  r = runCli({"info", tet});
+  ASSERT_TRUE(succeeded(r));
+  EXPECT_EQ(r.out.find("no genus"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("zero area"), std::string::npos) << r.out;
+  for (const char* step : {"read mesh", "topology", "faceAreas", "vertexGaussianCurvatures",
+                           "statistics of vertexGaussianCurvatures", "statistics of vertexMaxPrincipalCurvatures"}) {
+    EXPECT_NE(r.out.find("    " + std::string(step) + " "), std::string::npos) << step << " missing from\n" << r.out;
+  }
+  r = runCli({"info", squashed});
+  ASSERT_TRUE(succeeded(r));
+  EXPECT_NE(r.out.find("2 faces of zero area: their corner angles are undefined"), std::string::npos) << r.out;
 }
 
 TEST_F(CliInfo, RealMeshesMatchTheirReferenceCounts) {

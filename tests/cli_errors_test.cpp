@@ -56,8 +56,14 @@ TEST_F(CliErrors, MissingAndMalformedFilesNameTheFile) {
   EXPECT_TRUE(contains(line, "truncated.ply")) << line;
 
   std::ofstream(path("mesh.xyz")) << "nothing";
-  line = expectFailure({"info", path("mesh.xyz")}, 1);
+  line = expectFailure({"info", path("mesh.xyz")}, 2);
   EXPECT_TRUE(contains(line, "mesh.xyz")) << line;
+  EXPECT_TRUE(contains(line, "--format obj|ply|off|stl")) << line; // the option the message suggests exists
+  std::ofstream(path("noextension")) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  line = expectFailure({"info", path("noextension")}, 2);
+  EXPECT_TRUE(contains(line, "noextension: cannot tell the mesh type from the file name (no extension)")) << line;
+  line = expectFailure({"info", path("noextension"), "--format", "xyz"}, 2);
+  EXPECT_TRUE(contains(line, "--format")) << line;
 }
 
 TEST_F(CliErrors, UnknownQuantitySuggestsTheClosestName) {
@@ -130,11 +136,15 @@ TEST_F(CliErrors, OutputTypeMustHoldTheQuantities) {
   }
 }
 
-TEST_F(CliErrors, RenderNeedsAScalarOnVerticesOrFacesAndAPngName) {
+TEST_F(CliErrors, RenderNeedsAScalarOnMeshElementsAndAPngName) {
   std::string line = expectFailure({"render", path("tet.obj"), "-q", "vertexNormals", "-o", path("a.png")}, 2, "a.png");
   EXPECT_TRUE(contains(line, "vertexNormals is a per-vertex Vector3 quantity")) << line;
-  line = expectFailure({"render", path("tet.obj"), "-q", "edgeLengths", "-o", path("a.png")}, 2, "a.png");
-  EXPECT_TRUE(contains(line, "per-edge")) << line;
+  line = expectFailure({"render", path("tet.obj"), "-q", "cotanLaplacian", "-o", path("a.png")}, 2, "a.png");
+  EXPECT_TRUE(contains(line, "cotanLaplacian is a real sparse matrix")) << line;
+  line = expectFailure({"render", path("tet.obj"), "-q", "boundaryLoopIndices", "-o", path("a.png")}, 2, "a.png");
+  EXPECT_TRUE(contains(line, "per-boundaryLoop")) << line;
+  line = expectFailure({"render", path("tet.obj"), "-q", "edgeLengths", "--per-area", "-o", path("a.png")}, 2, "a.png");
+  EXPECT_TRUE(contains(line, "--per-area")) << line;
   line = expectFailure({"render", path("tet.obj"), "-q", "faceAreas", "-o", path("a.jpg")}, 2, "a.jpg");
   EXPECT_TRUE(contains(line, "a.jpg")) << line;
   for (const char* size : {"10x10", "800", "axb", "800x600x3", "5000x100", "-800x600"}) {
@@ -147,8 +157,14 @@ TEST_F(CliErrors, RenderNeedsAScalarOnVerticesOrFacesAndAPngName) {
 }
 
 TEST_F(CliErrors, CommandLineMistakes) {
+  // An unknown command is named as such, with the commands there are (and a near miss suggested).
   std::string line = expectFailure({"bogus"}, 2);
-  EXPECT_TRUE(contains(line, "bogus")) << line;
+  EXPECT_TRUE(contains(line, "unknown command 'bogus'; the commands are info, list, compute, render")) << line;
+  EXPECT_FALSE(contains(line, "not expected")) << line;
+  line = expectFailure({"--quiet", "comptue", path("tet.obj")}, 2);
+  EXPECT_TRUE(contains(line, "unknown command 'comptue' (did you mean compute?)")) << line;
+  line = expectFailure({path("tet.obj")}, 2);
+  EXPECT_TRUE(contains(line, "meshq info " + path("tet.obj"))) << line;
   line = expectFailure({"info"}, 2);
   EXPECT_TRUE(contains(line, "mesh is required")) << line;
   EXPECT_TRUE(contains(line, "meshq info --help")) << line;
@@ -160,6 +176,59 @@ TEST_F(CliErrors, CommandLineMistakes) {
   EXPECT_TRUE(contains(line, "--no-such-option")) << line;
   line = expectFailure({"--resolution", "1"}, 2);
   EXPECT_TRUE(contains(line, "--resolution")) << line;
+}
+
+// Options that would be silently ignored, or would draw nothing, are refused before any work.
+TEST_F(CliErrors, IgnoredOrMeaninglessOptionsAreRefused) {
+  for (const char* view : {"nan,0", "inf,0", "0,-inf", "0,nan", "10,95"}) {
+    std::string line =
+        expectFailure({"render", path("tet.obj"), "-q", "faceAreas", "-o", path("a.png"), "--view", view}, 2, "a.png");
+    EXPECT_TRUE(contains(line, "--view")) << view << ": " << line;
+  }
+  std::string line = expectFailure({"compute", path("tet.obj"), "-q", "faceAreas", "-o", path("a.csv"), "--ascii"}, 2,
+                                   "a.csv");
+  EXPECT_TRUE(contains(line, "--ascii")) << line;
+  EXPECT_TRUE(contains(line, ".csv")) << line;
+  line = expectFailure({"info", path("tet.obj"), "--resolution", "8"}, 2);
+  EXPECT_TRUE(contains(line, "--resolution")) << line;
+  for (const char* delay : {"soon", "-1", "2s", "nan"}) {
+    std::vector<std::string> before = dir.entries();
+    CliResult r = runCli({"info", path("tet.obj")}, CliLaunch{"/dev/null", {std::string("MESHQ_PROGRESS_DELAY=") + delay}});
+    EXPECT_EQ(r.exitCode, 2) << delay;
+    EXPECT_TRUE(contains(r.err, "MESHQ_PROGRESS_DELAY='" + std::string(delay) + "'")) << r.err;
+    EXPECT_EQ(r.out, "");
+  }
+  // Accepted: a number, with blanks around it; an empty value means the default.
+  for (const char* delay : {"0.5", " 2 ", ""}) {
+    EXPECT_TRUE(succeeded(runCli({"info", path("tet.obj")}, CliLaunch{"/dev/null", {std::string("MESHQ_PROGRESS_DELAY=") + delay}})))
+        << "'" << delay << "'";
+  }
+  // --ascii with .ply still works.
+  EXPECT_TRUE(succeeded(runCli({"compute", path("tet.obj"), "-q", "faceAreas", "-o", path("a.ply"), "--ascii", "--quiet"})));
+}
+
+// A file with vertices but no faces reads as an empty mesh (the library readers keep that); the
+// tool says the file has no faces instead of reporting on, computing or drawing nothing.
+TEST_F(CliErrors, FilesWithoutFacesAreRefused) {
+  std::ofstream(path("cloud.obj")) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n";
+  // Triangle strips whose every triangle repeats a vertex: the reader drops them all.
+  std::ofstream(path("strips.ply")) << "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                                       "property float z\nelement tristrips 1\nproperty list int int vertex_indices\n"
+                                       "end_header\n0 0 0\n1 0 0\n0 1 0\n4 0 0 1 1\n";
+  for (const char* file : {"cloud.obj", "strips.ply"}) {
+    // The library indeed reads an empty mesh (so the test cannot pass by a read error).
+    auto [mesh, geometry] = geometrycentral::surface::readSurfaceMesh(path(file));
+    EXPECT_EQ(mesh->nFaces(), 0u);
+    const std::string expected = path(file) + ": the file has no faces";
+    std::string line = expectFailure({"info", path(file)}, 1);
+    EXPECT_TRUE(contains(line, expected)) << line;
+    line = expectFailure({"compute", path(file), "-q", "vertexPositions", "-o", path("out.csv")}, 1, "out.csv");
+    EXPECT_TRUE(contains(line, expected)) << line;
+    line = expectFailure({"compute", path(file), "--manifold", "-q", "faceAreas", "-o", path("out.json")}, 1, "out.json");
+    EXPECT_TRUE(contains(line, expected)) << line;
+    line = expectFailure({"render", path(file), "-q", "vertexIndices", "-o", path("out.png")}, 1, "out.png");
+    EXPECT_TRUE(contains(line, expected)) << line;
+  }
 }
 
 TEST_F(CliErrors, AFailedRunLeavesAnExistingOutputUntouched) {
@@ -194,16 +263,6 @@ TEST_F(CliErrors, DegenerateInputDoesNotCrash) {
   EXPECT_NE(r.exitCode, -1) << "crashed";
   r = runCli({"render", path("degenerate.obj"), "-q", "faceAreas", "-o", path("d.png"), "--quiet"});
   EXPECT_TRUE(succeeded(r));
-
-  // No faces (the unused vertices are dropped by the reader): an empty report, nothing to draw.
-  std::ofstream(path("empty.obj")) << "v 0 0 0\nv 1 0 0\n";
-  r = runCli({"info", path("empty.obj")});
-  ASSERT_TRUE(succeeded(r));
-  EXPECT_TRUE(contains(r.out, "0 vertices, 0 edges, 0 faces")) << r.out;
-  EXPECT_TRUE(contains(r.out, "no finite values")) << r.out;
-  std::string line = expectFailure({"render", path("empty.obj"), "-q", "vertexIndices", "-o", path("e.png")}, 1,
-                                   "e.png");
-  EXPECT_TRUE(contains(line, "empty.obj: nothing to draw")) << line;
 }
 
 } // namespace

@@ -82,6 +82,45 @@ protected:
   TempDir dir;
 };
 
+// ---- One quantity at a time: compute writes (or spills) each quantity before computing the next.
+// Several quantities in one file must give exactly what each gives alone, and leave nothing but
+// the output in the directory.
+
+TEST_F(CliExport, SeveralQuantitiesInOneFileEqualEachWrittenAlone) {
+  std::string mesh = write("torus.obj", meshq_test::torus(3., 1., 24, 12));
+  const std::vector<std::string> vertexQuantities = {"vertexDualAreas", "vertexNormals", "vertexTangentBasis",
+                                                     "vertexGaussianCurvatures"};
+  std::string all;
+  for (const std::string& q : vertexQuantities) all += (all.empty() ? "" : ",") + q;
+  ASSERT_TRUE(succeeded(runCli(computeArgs(mesh, all, dir.path("all.csv"), false))));
+  Csv together = parseCsv(readFile(dir.path("all.csv")));
+  size_t columnIndex = 1; // after the vertex index
+  for (const std::string& q : vertexQuantities) {
+    ASSERT_TRUE(succeeded(runCli(computeArgs(mesh, q, dir.path(q + ".csv"), false))));
+    Csv alone = parseCsv(readFile(dir.path(q + ".csv")));
+    ASSERT_EQ(alone.rows.size(), together.rows.size());
+    for (size_t k = 1; k < alone.header.size(); k++, columnIndex++) {
+      ASSERT_EQ(together.header[columnIndex], alone.header[k]);
+      for (size_t i = 0; i < alone.rows.size(); i++) {
+        ASSERT_TRUE(sameBits(together.rows[i][columnIndex], alone.rows[i][k])) << q << " row " << i;
+      }
+    }
+  }
+  EXPECT_EQ(columnIndex, together.header.size());
+
+  const std::vector<std::string> mixed = {"faceAreas", "cotanLaplacian", "vertexNormals", "vertexConnectionLaplacian"};
+  std::string list;
+  for (const std::string& q : mixed) list += (list.empty() ? "" : ",") + q;
+  ASSERT_TRUE(succeeded(runCli(computeArgs(mesh, list, dir.path("all.json"), false))));
+  Json summary = Json::parse(readFile(dir.path("all.json")));
+  ASSERT_EQ(summary["quantities"].size(), mixed.size());
+  for (const std::string& q : mixed) {
+    ASSERT_TRUE(succeeded(runCli(computeArgs(mesh, q, dir.path(q + ".json"), false))));
+    EXPECT_EQ(summary["quantities"][q], Json::parse(readFile(dir.path(q + ".json")))["quantities"][q]) << q;
+  }
+  for (const std::string& name : dir.entries()) EXPECT_NE(name[0], '.') << "left behind: " << name;
+}
+
 // ---- CSV
 
 TEST_F(CliExport, CsvHasOneRowPerFaceAndExactValues) {

@@ -7,8 +7,12 @@
 #include <png.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <set>
+
+#include "geometrycentral/surface/meshio.h"
+#include "geometrycentral/utilities/utilities.h"
 
 namespace meshq_cli_test {
 namespace {
@@ -107,6 +111,203 @@ protected:
   }
   TempDir dir;
 };
+
+// "0,<x>" with x to 17 digits, for --range.
+std::string rangeUpTo(double x) {
+  char text[64];
+  std::snprintf(text, sizeof text, "0,%.17g", x);
+  return text;
+}
+
+// Two regular icosahedra side by side, of circumradius 1 (left, centred at x = −2) and 2 (right, at
+// x = +3). Every vertex has the same angle defect π/3, so the integrated Gaussian curvature is one
+// value on both, while per unit area it is 4 times larger on the small one (dual areas scale as
+// r²); edge lengths are twice as long on the big one.
+TestMesh twoIcosahedra() {
+  TestMesh small = meshq_test::icosahedron(), both;
+  for (int k = 0; k < 2; k++) {
+    const double scale = k == 0 ? 1. : 2., shift = k == 0 ? -2. : 3.;
+    size_t offset = both.positions.size();
+    for (const geometrycentral::Vector3& p : small.positions) both.positions.push_back(p * scale + geometrycentral::Vector3{shift, 0., 0.});
+    for (std::vector<size_t> f : small.polygons) {
+      for (size_t& v : f) v += offset;
+      both.polygons.push_back(f);
+    }
+  }
+  return both;
+}
+
+// The brightness (sum of channels) at the centre of the surface's bounding box left and right of
+// the split column. Seen head-on (--view 0,0) the centre of an icosahedron is the midpoint of a
+// front edge whose ends carry the same value, and both icosahedra show their faces at the same
+// angles, so the shading is the same: the ratio of the two is the ratio of the mapped values.
+std::pair<int, int> centreBrightnessLeftAndRight(const Picture& p, int split, int xEnd, int yBegin) {
+  auto centreBrightness = [&](int x0, int x1) {
+    Coverage c{p.width, -1, p.height, -1, 0};
+    for (int y = yBegin; y < p.height; y++) {
+      for (int x = x0; x < x1; x++) {
+        if (distance(p.at(x, y), p.at(0, y)) <= 12) continue;
+        c.minX = std::min(c.minX, x), c.maxX = std::max(c.maxX, x);
+        c.minY = std::min(c.minY, y), c.maxY = std::max(c.maxY, y);
+      }
+    }
+    std::array<int, 3> centre = p.at((c.minX + c.maxX) / 2, (c.minY + c.maxY) / 2);
+    return centre[0] + centre[1] + centre[2];
+  };
+  return {centreBrightness(0, split), centreBrightness(split, xEnd)};
+}
+
+// The split between the two icosahedra: the middle of the widest run of background columns.
+int gapColumn(const Picture& p, int xEnd, int yBegin) {
+  int bestStart = 0, bestLength = 0, start = -1;
+  for (int x = 0; x <= xEnd; x++) {
+    bool empty = x < xEnd;
+    for (int y = yBegin; y < p.height && empty; y++) empty = distance(p.at(x, y), p.at(0, y)) <= 12;
+    if (empty && start < 0) start = x;
+    if (!empty && start >= 0) {
+      // Only gaps with surface on both sides.
+      if (start > 0 && x < xEnd && x - start > bestLength) bestStart = start, bestLength = x - start;
+      start = -1;
+    }
+  }
+  return bestStart + bestLength / 2;
+}
+
+// Integrated curvatures are drawn per unit area by default (the title says so); --integrated
+// keeps them. Checked by the brightness of each icosahedron under the grey map over a given range:
+// the range [0, K_small / 0.8] puts the small one at 0.8 grey (not white, which would merge with
+// the background) and the big one at a quarter of that per area, both at the same grey when
+// integrated.
+TEST_F(CliRender, IntegratedCurvaturesAreDrawnPerUnitAreaByDefault) {
+  const std::string mesh = dir.path("two.obj");
+  writeObj(mesh, twoIcosahedra());
+  auto [m, geometry] = geometrycentral::surface::readSurfaceMesh(mesh);
+  MESHQ_CLI_COMPUTE_OR_SKIP(geometry->requireVertexDualAreas());
+  MESHQ_CLI_COMPUTE_OR_SKIP(geometry->requireVertexGaussianCurvatures());
+  geometrycentral::surface::Vertex first = m->vertex(0); // on the small icosahedron
+  const double smallK = geometry->vertexGaussianCurvatures[first] / geometry->vertexDualAreas[first];
+  EXPECT_NEAR(geometry->vertexGaussianCurvatures[first], geometrycentral::PI / 3., 1e-12);
+
+  const std::string range = rangeUpTo(smallK / 0.8);
+  CliResult r = render("two.obj", {}, "vertexGaussianCurvatures", "area.png",
+                       {"--range", range, "--colormap", "greys", "--view", "0,0", "--edges", "off"});
+  ASSERT_TRUE(succeeded(r));
+  EXPECT_NE(r.out.find("vertexGaussianCurvatures / vertexDualAreas"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("per unit area"), std::string::npos) << r.out;
+  Picture area = decodePng(dir.path("area.png"));
+  ColourBar bar = findColourBar(area);
+  ASSERT_GE(bar.x, 0);
+  int split = gapColumn(area, bar.x - 40, area.height / 10);
+  auto [smallBright, bigBright] = centreBrightnessLeftAndRight(area, split, bar.x - 40, area.height / 10);
+  ASSERT_GT(smallBright, 450); // 0.8 × 255 per channel, lit almost head-on
+  EXPECT_NEAR(double(bigBright) / smallBright, 0.25, 0.03);
+
+  r = render("two.obj", {}, "vertexGaussianCurvatures", "integrated.png",
+             {"--integrated", "--range", rangeUpTo(geometrycentral::PI / 3. / 0.8), "--colormap", "greys", "--view", "0,0", "--edges", "off"});
+  ASSERT_TRUE(succeeded(r));
+  EXPECT_NE(r.out.find("integrated over the dual cells"), std::string::npos) << r.out;
+  Picture integrated = decodePng(dir.path("integrated.png"));
+  auto [smallIntegrated, bigIntegrated] = centreBrightnessLeftAndRight(integrated, split, bar.x - 40, area.height / 10);
+  EXPECT_NEAR(double(bigIntegrated) / smallIntegrated, 1., 0.03);
+  EXPECT_GT(smallIntegrated, 450);
+
+  // Edge lengths averaged to the vertices: the big icosahedron's are twice as long.
+  r = render("two.obj", {}, "edgeLengths", "edges.png",
+             {"--range", rangeUpTo(2. * 4. / std::sqrt(10. + 2. * std::sqrt(5.)) / 0.8), "--colormap", "greys",
+              "--view", "0,0", "--edges", "off"});
+  ASSERT_TRUE(succeeded(r));
+  EXPECT_NE(r.out.find("edge values averaged to vertices"), std::string::npos) << r.out;
+  Picture edges = decodePng(dir.path("edges.png"));
+  auto [smallEdges, bigEdges] = centreBrightnessLeftAndRight(edges, split, bar.x - 40, area.height / 10);
+  EXPECT_NEAR(double(smallEdges) / bigEdges, 0.5, 0.03);
+  r = render("two.obj", {}, "cornerAngles", "corners.png", {"--average-to", "faces", "--quiet"});
+  EXPECT_TRUE(succeeded(r));
+  r = render("two.obj", {}, "halfedgeCotanWeights", "halfedges.png", {});
+  ASSERT_TRUE(succeeded(r));
+  EXPECT_NE(r.out.find("halfedge values averaged to vertices"), std::string::npos) << r.out;
+}
+
+// A given --range fixes the colour bar: the same bar and labels for two different meshes (so their
+// pictures share one scale), a different one for another range; values outside are clamped.
+TEST_F(CliRender, AGivenRangeGivesTheSameColourBarForDifferentMeshes) {
+  auto barPanel = [](const Picture& p, int x0) {
+    std::vector<std::array<int, 3>> pixels;
+    for (int y = 0; y < p.height; y++) {
+      for (int x = x0; x < p.width; x++) pixels.push_back(p.at(x, y));
+    }
+    return pixels;
+  };
+  ASSERT_TRUE(succeeded(render("sphere.obj", meshq_test::icosphere(2), "vertexDualAreas", "a.png", {"--range", "0,0.1", "--quiet"})));
+  CliResult r = render("torus.obj", meshq_test::torus(3., 1., 24, 12), "vertexDualAreas", "b.png", {"--range", "0,0.1"});
+  ASSERT_TRUE(succeeded(r));
+  EXPECT_NE(r.out.find("colour map over [0, 0.1] (given)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("288 values clamped"), std::string::npos) << r.out; // every dual area of this torus is > 0.1
+  ASSERT_TRUE(succeeded(render("torus.obj", {}, "vertexDualAreas", "c.png", {"--range", "0,0.2", "--quiet"})));
+  ASSERT_TRUE(succeeded(render("torus.obj", {}, "vertexDualAreas", "d.png", {"--quiet"})));
+  Picture a = decodePng(dir.path("a.png")), b = decodePng(dir.path("b.png")), c = decodePng(dir.path("c.png")),
+          d = decodePng(dir.path("d.png"));
+  ColourBar bar = findColourBar(a);
+  ASSERT_GE(bar.x, 0);
+  EXPECT_EQ(findColourBar(b).x, bar.x);
+  EXPECT_TRUE(barPanel(a, bar.x - 2) == barPanel(b, bar.x - 2)) << "same range, different colour bar";
+  EXPECT_FALSE(barPanel(a, bar.x - 2) == barPanel(c, bar.x - 2)) << "the labels should differ for another range";
+  EXPECT_FALSE(barPanel(b, bar.x - 2) == barPanel(d, bar.x - 2));
+  // The torus is clamped to the top colour of viridis (yellow), shaded.
+  Coverage cov = surfaceCoverage(b, bar.x - 60, 60);
+  size_t yellow = 0;
+  for (int y = cov.minY; y <= cov.maxY; y++) {
+    for (int x = cov.minX; x <= cov.maxX; x++) {
+      std::array<int, 3> q = b.at(x, y);
+      yellow += q[0] > 2 * q[2] + 20 && q[1] > 2 * q[2] + 20;
+    }
+  }
+  EXPECT_GT(yellow, cov.count / 2);
+  for (const char* bad : {"1,0", "0,0", "0,inf", "nan,1"}) {
+    r = render("torus.obj", {}, "vertexDualAreas", "e.png", {"--range", bad});
+    EXPECT_EQ(r.exitCode, 2) << bad;
+    EXPECT_NE(r.err.find("--range"), std::string::npos) << r.err;
+  }
+  r = render("torus.obj", {}, "vertexDualAreas", "e.png", {"--integrated"});
+  EXPECT_EQ(r.exitCode, 2);
+  r = render("torus.obj", {}, "vertexDualAreas", "e.png", {"--average-to", "faces"});
+  EXPECT_EQ(r.exitCode, 2);
+  r = render("torus.obj", {}, "vertexDualAreas", "e.png", {"--colormap", "jet"});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_FALSE(fs::exists(dir.path("e.png")));
+}
+
+// A flat mesh's curvatures are zero up to rounding: one colour and a caption saying so, not a
+// full-range map of the rounding errors.
+TEST_F(CliRender, RoundingNoiseIsDrawnAsOneColourWithACaption) {
+  TestMesh grid = meshq_test::planarGrid(12, 9);
+  for (geometrycentral::Vector3& p : grid.positions) p = geometrycentral::Vector3{0.37 * p.x + 0.11 * p.y, 0.91 * p.y, 0.};
+  CliResult r = render("flat.obj", grid, "vertexGaussianCurvatures", "flat.png", {"--edges", "off"});
+  ASSERT_TRUE(succeeded(r));
+  EXPECT_TRUE(r.out.find("values are rounding noise") != std::string::npos ||
+              r.out.find("all values are exactly 0") != std::string::npos)
+      << r.out;
+  Picture p = decodePng(dir.path("flat.png"));
+  ColourBar bar = findColourBar(p);
+  ASSERT_GE(bar.x, 0);
+  EXPECT_EQ(p.at(bar.x, bar.top), p.at(bar.x, bar.bottom - 1)); // a single-colour bar
+  EXPECT_LE(distance(p.at(bar.x, bar.top), {221, 221, 221}), 2); // the diverging map's neutral middle
+  Coverage c = surfaceCoverage(p, bar.x - 60, p.height / 8);
+  ASSERT_GT(c.count, 10000u);
+  size_t tinted = 0;
+  for (int y = c.minY; y <= c.maxY; y++) {
+    for (int x = c.minX; x <= c.maxX; x++) {
+      std::array<int, 3> q = p.at(x, y);
+      tinted += std::abs(q[0] - q[2]) > 12;
+    }
+  }
+  EXPECT_EQ(tinted, 0u) << "the rounding errors are drawn in colour";
+  // The caption, in its warning colour, under the title.
+  size_t caption = 0;
+  for (int y = 0; y < p.height / 8; y++) {
+    for (int x = 0; x < p.width / 2; x++) caption += distance(p.at(x, y), {170, 40, 20}) < 30;
+  }
+  EXPECT_GT(caption, 30u);
+}
 
 TEST_F(CliRender, SignedDataUsesTheDivergingMapWithAColourBar) {
   // Gaussian curvature of a torus: negative inside, positive outside.
@@ -246,6 +447,34 @@ TEST_F(CliRender, NoFiniteValueAtAllGivesAGreyPicture) {
   ColourBar bar = findColourBar(p);
   ASSERT_GE(bar.x, 0);
   EXPECT_EQ(p.at(bar.x, (bar.top + bar.bottom) / 2), (std::array<int, 3>{128, 128, 128}));
+}
+
+// A 16,000-sided polygon is drawn as a fan of 15,998 long, thin triangles, each with a bounding box
+// of about half the picture: visiting every box sample took 15 s; visiting each row's covered span
+// takes well under a second. The disc must still be drawn whole.
+TEST_F(CliRender, AManySidedPolygonRendersInTimeProportionalToItsPixels) {
+  TestMesh disc;
+  const int n = 16000;
+  std::vector<size_t> face;
+  for (int i = 0; i < n; i++) {
+    double t = 2. * geometrycentral::PI * i / n;
+    disc.positions.push_back({std::cos(t), std::sin(t), 0.});
+    face.push_back(size_t(i));
+  }
+  disc.polygons.push_back(face);
+  const auto start = std::chrono::steady_clock::now();
+  CliResult r = render("disc.obj", disc, "faceAreas", "disc.png", {"--view", "0,0", "--quiet"});
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ASSERT_TRUE(succeeded(r));
+  EXPECT_LT(seconds, 5.) << "rendering a 16,000-gon took " << seconds << " s";
+  Picture p = decodePng(dir.path("disc.png"));
+  ColourBar bar = findColourBar(p);
+  ASSERT_GE(bar.x, 0);
+  Coverage c = surfaceCoverage(p, bar.x - 60, p.height / 10);
+  // Seen head-on, a circle: as wide as tall, covering π/4 of its bounding square.
+  const double width = c.maxX - c.minX + 1, height = c.maxY - c.minY + 1;
+  EXPECT_NEAR(width / height, 1., 0.02);
+  EXPECT_NEAR(double(c.count) / (width * height), geometrycentral::PI / 4., 0.02);
 }
 
 TEST_F(CliRender, TheSmallestAndAWidePictureHaveTheirSize) {

@@ -76,27 +76,48 @@ public:
   std::string root;
 };
 
-// Runs the meshq binary with `args` (posix_spawn, so nothing unsafe runs between fork and exec in
-// this multi-threaded process); stdout and stderr go to files, read back afterwards.
-inline CliResult runCli(const std::vector<std::string>& args) {
-  static TempDir captureDir;
-  static int counter = 0;
-  std::string outPath = captureDir.path("out" + std::to_string(counter));
-  std::string errPath = captureDir.path("err" + std::to_string(counter));
-  counter++;
+// How to start the tool: standard input from a file (default /dev/null), extra environment
+// variables ("NAME=value", added to this process's environment).
+struct CliLaunch {
+  std::string stdinPath = "/dev/null";
+  std::vector<std::string> environment;
+};
+
+// Starts the meshq binary with `args` (posix_spawn, so nothing unsafe runs between fork and exec
+// in this multi-threaded process), stdout and stderr to the given files; returns its pid.
+inline pid_t startCli(const std::vector<std::string>& args, const std::string& outPath, const std::string& errPath,
+                      const CliLaunch& launch = {}) {
   std::string program = MESHQ_CLI_PATH;
   std::vector<std::string> copies = args;
   std::vector<char*> argv{program.data()};
   for (std::string& a : copies) argv.push_back(a.data());
   argv.push_back(nullptr);
+  std::vector<std::string> environment = launch.environment;
+  std::vector<char*> envp;
+  for (std::string& e : environment) envp.push_back(e.data());
+  for (char** e = environ; *e; e++) envp.push_back(*e);
+  envp.push_back(nullptr);
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, launch.stdinPath.c_str(), O_RDONLY, 0);
   posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, outPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, errPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   pid_t pid;
-  int spawned = posix_spawn(&pid, program.c_str(), &actions, nullptr, argv.data(), environ);
+  int spawned = posix_spawn(&pid, program.c_str(), &actions, nullptr, argv.data(), envp.data());
   posix_spawn_file_actions_destroy(&actions);
   if (spawned != 0) throw std::runtime_error("cannot run " + program);
+  return pid;
+}
+
+// Runs the meshq binary with `args` to completion; stdout and stderr go to files, read back
+// afterwards.
+inline CliResult runCli(const std::vector<std::string>& args, const CliLaunch& launch = {}) {
+  static TempDir captureDir;
+  static int counter = 0;
+  std::string outPath = captureDir.path("out" + std::to_string(counter));
+  std::string errPath = captureDir.path("err" + std::to_string(counter));
+  counter++;
+  pid_t pid = startCli(args, outPath, errPath, launch);
   int status = 0;
   waitpid(pid, &status, 0);
   CliResult result;

@@ -34,6 +34,8 @@ ColourMap ColourMap::coolWarm() {
                     {180, 4, 38}});
 }
 
+ColourMap ColourMap::greys() { return ColourMap({{0, 0, 0}, {255, 255, 255}}); }
+
 Rgb ColourMap::at(double t) const {
   if (!(t > 0.)) t = 0.; // also catches NaN
   if (t > 1.) t = 1.;
@@ -79,8 +81,36 @@ ColourRange robustColourRange(const std::vector<double>& values) {
   return range;
 }
 
+ColourRange fixedColourRange(const std::vector<double>& values, double low, double high) {
+  Summary s = summarize(values);
+  ColourRange range;
+  range.percentile2 = s.percentile2;
+  range.percentile98 = s.percentile98;
+  range.nonFiniteCount = s.nanCount + s.infCount;
+  range.low = low;
+  range.high = high;
+  range.diverging = low == -high;
+  range.clampedCount = 0;
+  for (double x : values) {
+    if (std::isfinite(x) && (x < low || x > high)) range.clampedCount++;
+  }
+  return range;
+}
+
 ColourMap colourMapFor(const ColourRange& range) {
   return range.diverging ? ColourMap::coolWarm() : ColourMap::viridis();
+}
+
+const std::vector<std::string>& colourMapNames() {
+  static const std::vector<std::string> names = {"auto", "viridis", "coolwarm", "greys"};
+  return names;
+}
+
+ColourMap namedColourMap(const std::string& name, const ColourRange& range) {
+  if (name == "viridis") return ColourMap::viridis();
+  if (name == "coolwarm") return ColourMap::coolWarm();
+  if (name == "greys") return ColourMap::greys();
+  return colourMapFor(range);
 }
 
 } // namespace cli

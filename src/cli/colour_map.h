@@ -1,12 +1,15 @@
 #pragma once
 // Colour maps for scalar fields and the robust value range they span.
 //   sequential: viridis (perceptually uniform, dark blue → yellow), for data of one sign;
-//   diverging:  Moreland's cool-to-warm (blue → light grey → red), for signed data, centred on 0.
-// Both are piecewise linear through control points sampled from the published maps.
+//   diverging:  Moreland's cool-to-warm (blue → light grey → red), for signed data, centred on 0;
+//   greys:      black → white, linear in sRGB (for print).
+// Viridis and cool-to-warm are piecewise linear through control points sampled from the published
+// maps.
 
 #include "image.h"
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 namespace meshq {
@@ -16,6 +19,7 @@ class ColourMap {
 public:
   static ColourMap viridis();
   static ColourMap coolWarm();
+  static ColourMap greys();
   // t in [0, 1], clamped.
   Rgb at(double t) const;
 
@@ -41,9 +45,16 @@ struct ColourRange {
   bool empty() const { return !std::isfinite(low); }
 };
 ColourRange robustColourRange(const std::vector<double>& values);
+// The range [low, high] as given (low < high, both finite): values outside are clamped and
+// counted; it is diverging when symmetric about 0 (low = −high). The percentiles are measured.
+ColourRange fixedColourRange(const std::vector<double>& values, double low, double high);
 
 // Cool-to-warm for a diverging range, viridis otherwise.
 ColourMap colourMapFor(const ColourRange& range);
+// The names --colormap accepts ("viridis", "coolwarm", "greys"; "auto" is colourMapFor), and the
+// map of one of them.
+const std::vector<std::string>& colourMapNames();
+ColourMap namedColourMap(const std::string& name, const ColourRange& range);
 
 } // namespace cli
 } // namespace meshq

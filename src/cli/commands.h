@@ -4,6 +4,8 @@
 
 #include "builtin_torus.h"
 #include "rasterizer.h"
+#include "render_field.h"
+#include "surface_input.h"
 
 #include <string>
 #include <vector>
@@ -15,16 +17,15 @@ namespace cli {
 int runBuiltinReport(const TorusParameters& torus, bool quiet);
 
 // `meshq info MESH`: the surface report on a file.
-int runInfo(const std::string& meshPath, bool manifold, bool quiet);
+int runInfo(const MeshSource& mesh, bool quiet);
 
 // `meshq list`: every quantity with its element, value type and definition; then the output types.
 int runList();
 
 struct ComputeOptions {
-  std::string meshPath;
+  MeshSource mesh;
   std::vector<std::string> quantities;
   std::string outputPath;
-  bool manifold = false;
   bool plyAscii = false;
   bool quiet = false;
 };
@@ -33,13 +34,18 @@ int runCompute(const ComputeOptions& options);
 
 enum class EdgeMode { Auto, On, Off };
 struct RenderOptions {
-  std::string meshPath;
+  MeshSource mesh;
   std::string quantity;
   std::string outputPath;
-  bool manifold = false;
   int width = 800, height = 600;
   EdgeMode edges = EdgeMode::Auto;
   ViewDirection view;
+  AreaMode areaMode = AreaMode::Default;
+  AverageTarget averageTo = AverageTarget::Vertices;
+  bool averageToGiven = false; // --average-to given (refused for vertex and face quantities)
+  bool fixedRange = false; // --range LO,HI given
+  double rangeLow = 0., rangeHigh = 0.;
+  std::string colourMap = "auto";
   bool quiet = false;
 };
 // `meshq render MESH --quantity NAME --output FILE.png [--size WxH]`.

@@ -1,6 +1,7 @@
 // `meshq compute`: evaluate quantities and write them in the format the output's extension names.
 // Everything that can be checked without the mesh (names, output type, whether the type can hold
-// the quantities) is checked first; the output file appears only when everything succeeded.
+// the quantities) is checked first; the output file appears only when everything succeeded. The
+// quantities are computed one at a time as the format writes them (see output_formats.h).
 
 #include "commands.h"
 
@@ -11,6 +12,7 @@
 #include "surface_input.h"
 
 #include <algorithm>
+#include <chrono>
 #include <iostream>
 
 namespace meshq {
@@ -26,27 +28,35 @@ int runCompute(const ComputeOptions& options) {
   AtomicOutputFile::checkTarget(options.outputPath);
   const OutputFormat& format = outputFormatFor(options.outputPath);
   format.check(quantities);
+  if (options.plyAscii && format.extension != ".ply") {
+    throw UsageError("--ascii chooses ascii .ply output; " + options.outputPath + " is written as " + format.extension +
+                     " (" + format.description + "), which has no ascii or binary choice");
+  }
 
   StepTimer timer(!options.quiet);
-  SurfaceInput input =
-      timer.run("read " + options.meshPath, [&]() { return readSurfaceFile(options.meshPath, options.manifold); });
-  std::vector<ComputedQuantity> computed;
-  for (const QuantityInfo* q : quantities) {
-    computed.push_back({q, timer.run("compute " + q->name, [&]() { return computeQuantity(*q, input); })});
-  }
-  ExportInput exportInput{*input.mesh, vertexPositionList(input), input.description, input.manifoldReader,
-                          options.plyAscii};
-  timer.run("write " + options.outputPath, [&]() {
-    AtomicOutputFile file(options.outputPath);
-    format.write(exportInput, computed, file.stream());
-    file.commit();
-  });
+  const auto start = std::chrono::steady_clock::now();
+  SurfaceInput input = timer.run("read " + options.mesh.path, [&]() { return readSurfaceFile(options.mesh); });
+  ExportInput exportInput{*input.mesh,
+                          input.description,
+                          options.outputPath,
+                          input.manifoldReader,
+                          options.plyAscii,
+                          quantities,
+                          [&](const QuantityInfo& q) {
+                            return timer.run("compute " + q.name, [&]() { return computeQuantity(q, input); });
+                          },
+                          [&]() { return vertexPositionList(input); },
+                          timer};
+  // The temporary output exists from here: each quantity is written (or spilled) as soon as it is
+  // computed, then released.
+  AtomicOutputFile file(options.outputPath);
+  format.write(exportInput, file.stream());
+  timer.run("finish " + options.outputPath, [&]() { file.commit(); });
 
   if (!options.quiet) {
     std::cout << "wrote " << options.outputPath << ":";
-    for (const ComputedQuantity& q : computed) std::cout << " " << q.info->name;
-    double seconds = 0.;
-    for (const auto& step : timer.steps()) seconds += step.second;
+    for (const QuantityInfo* q : quantities) std::cout << " " << q->name;
+    double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::cout << " (" << formatDuration(seconds) << ")\n";
   }
   return 0;

@@ -3,11 +3,14 @@
 // an exit status; the commands themselves live in *_command(s).cpp.
 
 #include "cli_errors.h"
+#include "colour_map.h"
 #include "commands.h"
+#include "name_suggestion.h"
 #include "text_format.h"
 
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <new>
@@ -25,6 +28,35 @@ void parseSize(const std::string& text, int& width, int& height) {
   }
 }
 
+// --view AZ,EL: finite degrees, the elevation within [-90, 90] (±90 is drawn from ±89°, where the
+// up axis still gives the picture a direction).
+ViewDirection parseView(const std::vector<double>& view) {
+  ViewDirection direction;
+  const std::string text = formatted("--view %g,%g", view[0], view[1]);
+  if (!std::isfinite(view[0]) || !std::isfinite(view[1])) {
+    throw UsageError(text + ": the azimuth and elevation must be finite numbers of degrees");
+  }
+  if (std::fabs(view[1]) > 90.) throw UsageError(text + ": the elevation must be within -90 to 90 degrees");
+  direction.azimuthDegrees = view[0];
+  direction.elevationDegrees = view[1];
+  return direction;
+}
+
+UsageError unknownCommand(const std::string& word, const CLI::App& app) {
+  std::vector<std::string> names;
+  for (const CLI::App* command : app.get_subcommands([](const CLI::App*) { return true; })) names.push_back(command->get_name());
+  std::string message = "unknown command '" + word + "'";
+  std::string suggestion = closestName(word, names);
+  if (!suggestion.empty()) {
+    message += " (did you mean " + suggestion + "?)";
+  } else if (word.find('.') != std::string::npos) {
+    message += " (to report on a mesh file: meshq info " + word + ")";
+  }
+  std::string list;
+  for (const std::string& name : names) list += (list.empty() ? "" : ", ") + name;
+  return UsageError(message + "; the commands are " + list + " (see meshq --help)");
+}
+
 const char* const kFooter = "Run `meshq <command> --help` for a command's options; docs/CLI.md has the details.";
 
 int runCommandLine(int argc, char** argv) {
@@ -38,15 +70,18 @@ int runCommandLine(int argc, char** argv) {
   bool quiet = false;
   app.add_flag("--quiet", quiet, "no progress lines and no status messages (errors are still printed)");
   TorusParameters torus;
-  app.add_option("--resolution", torus.tubeSegments, "built-in torus: segments around the tube (2x around the axis)")
-      ->check(CLI::Range(3, 1024))
-      ->capture_default_str();
+  CLI::Option* resolution =
+      app.add_option("--resolution", torus.tubeSegments, "built-in torus: segments around the tube (2x around the axis)")
+          ->check(CLI::Range(3, 1024))
+          ->capture_default_str();
 
-  std::string meshPath;
-  bool manifold = false;
+  MeshSource mesh;
   auto addMeshArguments = [&](CLI::App* command) {
-    command->add_option("mesh", meshPath, "mesh file: .obj, .ply, .off or .stl")->required();
-    command->add_flag("--manifold", manifold,
+    command->add_option("mesh", mesh.path, "mesh file: .obj, .ply, .off or .stl; - reads standard input (with --format)")
+        ->required();
+    command->add_option("--format", mesh.format, "the mesh file's type, instead of the one its extension names")
+        ->check(CLI::IsMember(meshFormats()));
+    command->add_flag("--manifold", mesh.manifold,
                       "read as a ManifoldSurfaceMesh (fails on non-manifold or non-orientable input)");
   };
 
@@ -91,31 +126,67 @@ int runCommandLine(int argc, char** argv) {
       ->check(CLI::IsMember({"auto", "on", "off"}))
       ->capture_default_str();
 
+  bool perArea = false, integrated = false;
+  CLI::Option* perAreaFlag = renderCommand->add_flag(
+      "--per-area", perArea, "divide a per-vertex quantity by vertexDualAreas, a per-face one by faceAreas "
+                             "(the default for integrated curvatures)");
+  renderCommand->add_flag("--integrated", integrated, "draw integrated curvatures as they are, not per unit area")
+      ->excludes(perAreaFlag);
+  std::string averageTo = "vertices";
+  CLI::Option* averageOption = renderCommand->add_option("--average-to", averageTo, "edge, halfedge and corner quantities: average onto")
+      ->check(CLI::IsMember({"vertices", "faces"}))
+      ->capture_default_str();
+  std::vector<double> range;
+  renderCommand->add_option("--range", range, "LO,HI: the values the colour map spans (default: 2nd-98th percentile)")
+      ->delimiter(',')
+      ->expected(2);
+  renderCommand->add_option("--colormap", render.colourMap,
+                            "auto (diverging coolwarm for signed data, else viridis), viridis, coolwarm, greys")
+      ->check(CLI::IsMember(colourMapNames()))
+      ->capture_default_str();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e); // --help, --version
+    if (app.get_subcommands().empty() && dynamic_cast<const CLI::ExtrasError*>(&e)) {
+      // A first word that is no command: CLI11 would only say it was "not expected".
+      std::vector<std::string> extras = app.remaining();
+      if (!extras.empty() && extras.front().rfind("-", 0) != 0) throw unknownCommand(extras.front(), app);
+    }
     std::string help = "meshq --help";
     for (const CLI::App* command : app.get_subcommands()) help = "meshq " + command->get_name() + " --help";
     throw UsageError(singleLine(e.what()) + " (see " + help + ")");
   }
+  if (resolution->count() > 0 && !app.get_subcommands().empty()) {
+    throw UsageError("--resolution sets the built-in torus, which is used only without a command; `meshq " +
+                     app.get_subcommands().front()->get_name() + "` reads its mesh from a file");
+  }
 
-  if (*info) return runInfo(meshPath, manifold, quiet);
+  if (*info) return runInfo(mesh, quiet);
   if (*list) return runList();
   if (*computeCommand) {
-    compute.meshPath = meshPath;
-    compute.manifold = manifold;
+    compute.mesh = mesh;
     compute.quiet = quiet;
     return runCompute(compute);
   }
   if (*renderCommand) {
-    render.meshPath = meshPath;
-    render.manifold = manifold;
+    render.mesh = mesh;
     render.quiet = quiet;
     parseSize(size, render.width, render.height);
     render.edges = edges == "on" ? EdgeMode::On : edges == "off" ? EdgeMode::Off : EdgeMode::Auto;
-    render.view.azimuthDegrees = view[0];
-    render.view.elevationDegrees = view[1];
+    render.view = parseView(view);
+    render.areaMode = perArea ? AreaMode::PerArea : integrated ? AreaMode::Integrated : AreaMode::Default;
+    render.averageTo = averageTo == "faces" ? AverageTarget::Faces : AverageTarget::Vertices;
+    render.averageToGiven = averageOption->count() > 0;
+    if (!range.empty()) {
+      render.fixedRange = true;
+      render.rangeLow = range[0];
+      render.rangeHigh = range[1];
+      if (!std::isfinite(range[0]) || !std::isfinite(range[1]) || !(range[0] < range[1])) {
+        throw UsageError(formatted("--range %g,%g: expected finite LO < HI", range[0], range[1]));
+      }
+    }
     render.view.upAxis = up[0] - 'x';
     return runRender(render);
   }

@@ -81,23 +81,23 @@ void addMatrixStatistics(const Eigen::SparseMatrix<Scalar>& matrix, Json& json) 
   }
 }
 
-Json quantityJson(const ComputedQuantity& q) {
-  Json json{{"element", elementName(q.info->element)},
-            {"valueType", valueTypeName(q.info->valueType)},
-            {"definition", q.info->definition}};
-  if (q.info->valueType == ValueType::RealMatrix) {
-    addMatrixStatistics(q.values.realMatrix, json);
-  } else if (q.info->valueType == ValueType::ComplexMatrix) {
-    addMatrixStatistics(q.values.complexMatrix, json);
+Json quantityJson(const QuantityInfo& info, const QuantityValues& values) {
+  Json json{{"element", elementName(info.element)},
+            {"valueType", valueTypeName(info.valueType)},
+            {"definition", info.definition}};
+  if (info.valueType == ValueType::RealMatrix) {
+    addMatrixStatistics(values.realMatrix, json);
+  } else if (info.valueType == ValueType::ComplexMatrix) {
+    addMatrixStatistics(values.complexMatrix, json);
   } else {
-    json["count"] = q.values.nElements;
-    std::vector<std::string> suffixes = componentSuffixes(q.info->valueType);
+    json["count"] = values.nElements;
+    std::vector<std::string> suffixes = componentSuffixes(info.valueType);
     if (suffixes.size() == 1) {
-      json["statistics"] = statisticsJson(q.values.values);
+      json["statistics"] = statisticsJson(values.values);
     } else {
       Json components = Json::object();
       for (size_t k = 0; k < suffixes.size(); k++) {
-        components[suffixes[k]] = statisticsJson(q.values.values, k, suffixes.size());
+        components[suffixes[k]] = statisticsJson(values.values, k, suffixes.size());
       }
       json["components"] = components;
     }
@@ -105,7 +105,8 @@ Json quantityJson(const ComputedQuantity& q) {
   return json;
 }
 
-void writeJson(const ExportInput& input, const std::vector<ComputedQuantity>& quantities, std::ostream& out) {
+// Each quantity is computed, summarized and released before the next: only summaries accumulate.
+void writeJson(const ExportInput& input, std::ostream& out) {
   Json json;
   json["meshq"] = MESHQ_VERSION;
   json["mesh"] = Json{{"file", input.meshDescription},
@@ -114,10 +115,11 @@ void writeJson(const ExportInput& input, const std::vector<ComputedQuantity>& qu
                       {"edges", input.mesh.nEdges()},
                       {"faces", input.mesh.nFaces()}};
   Json all = Json::object();
-  for (const ComputedQuantity& q : quantities) all[q.info->name] = quantityJson(q);
+  for (const QuantityInfo* q : input.quantities) all[q->name] = quantityJson(*q, input.compute(*q));
   json["quantities"] = all;
   // Invalid UTF-8 (e.g. in a file name) is replaced rather than thrown on.
-  out << json.dump(2, ' ', false, Json::error_handler_t::replace) << '\n';
+  input.timer.run("write " + input.outputPath,
+                  [&]() { out << json.dump(2, ' ', false, Json::error_handler_t::replace) << '\n'; });
 }
 
 } // namespace

@@ -63,13 +63,16 @@ void writeMatrix(const ExportInput& input, const QuantityInfo& info, const Eigen
   out.finish();
 }
 
-void writeMtx(const ExportInput& input, const std::vector<ComputedQuantity>& quantities, std::ostream& stream) {
-  const ComputedQuantity& q = quantities.front();
-  if (q.info->valueType == ValueType::ComplexMatrix) {
-    writeMatrix(input, *q.info, q.values.complexMatrix, "complex", stream);
-  } else {
-    writeMatrix(input, *q.info, q.values.realMatrix, "real", stream);
-  }
+void writeMtx(const ExportInput& input, std::ostream& stream) {
+  const QuantityInfo& info = *input.quantities.front();
+  const QuantityValues values = input.compute(info);
+  input.timer.run("write " + input.outputPath, [&]() {
+    if (info.valueType == ValueType::ComplexMatrix) {
+      writeMatrix(input, info, values.complexMatrix, "complex", stream);
+    } else {
+      writeMatrix(input, info, values.realMatrix, "real", stream);
+    }
+  });
 }
 
 } // namespace

@@ -30,21 +30,24 @@ std::string shapeTuple(const QuantityInfo& info, size_t nElements) {
   return text + (shape.size() == 1 ? ",)" : ")");
 }
 
-void writeNpy(const ExportInput&, const std::vector<ComputedQuantity>& quantities, std::ostream& stream) {
-  const ComputedQuantity& q = quantities.front();
+void writeNpy(const ExportInput& input, std::ostream& stream) {
+  const QuantityInfo& info = *input.quantities.front();
+  const QuantityValues values = input.compute(info);
   std::string header =
-      "{'descr': '<f8', 'fortran_order': False, 'shape': " + shapeTuple(*q.info, q.values.nElements) + ", }";
+      "{'descr': '<f8', 'fortran_order': False, 'shape': " + shapeTuple(info, values.nElements) + ", }";
   const size_t preamble = 10; // magic (6) + version (2) + header length (2)
   size_t padded = (preamble + header.size() + 1 + 63) / 64 * 64;
   header.append(padded - preamble - header.size() - 1, ' ');
   header.push_back('\n');
 
-  io::OutputBuffer out(stream);
-  out.putBytes("\x93NUMPY\x01\x00", 8);
-  out.putLittleEndian(uint16_t(header.size()));
-  out.put(header);
-  for (double x : q.values.values) out.putLittleEndian(x);
-  out.finish();
+  input.timer.run("write " + input.outputPath, [&]() {
+    io::OutputBuffer out(stream);
+    out.putBytes("\x93NUMPY\x01\x00", 8);
+    out.putLittleEndian(uint16_t(header.size()));
+    out.put(header);
+    for (double x : values.values) out.putLittleEndian(x);
+    out.finish();
+  });
 }
 
 } // namespace

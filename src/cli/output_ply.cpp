@@ -26,19 +26,23 @@ void checkPly(const std::vector<const QuantityInfo*>& quantities) {
   }
 }
 
-void writePlyOutput(const ExportInput& input, const std::vector<ComputedQuantity>& quantities, std::ostream& out) {
-  geometrycentral::surface::SimplePolygonMesh soup(input.mesh.getFaceVertexList(), input.vertexPositions);
+// The PLY writer takes every property at once: each quantity is computed and turned into its
+// columns, then released.
+void writePlyOutput(const ExportInput& input, std::ostream& out) {
   io::PropertyList vertexProperties, faceProperties;
-  for (const ComputedQuantity& q : quantities) {
-    io::PropertyList& target = q.info->element == ElementKind::Vertex ? vertexProperties : faceProperties;
-    std::vector<std::string> suffixes = componentSuffixes(q.info->valueType);
+  for (const QuantityInfo* q : input.quantities) {
+    const QuantityValues values = input.compute(*q);
+    io::PropertyList& target = q->element == ElementKind::Vertex ? vertexProperties : faceProperties;
+    std::vector<std::string> suffixes = componentSuffixes(q->valueType);
     for (size_t k = 0; k < suffixes.size(); k++) {
-      std::vector<double> column(q.values.nElements);
-      for (size_t i = 0; i < column.size(); i++) column[i] = q.values.at(i, k);
-      target.emplace_back(columnName(q.info->name, suffixes[k]), std::move(column));
+      std::vector<double> column(values.nElements);
+      for (size_t i = 0; i < column.size(); i++) column[i] = values.at(i, k);
+      target.emplace_back(columnName(q->name, suffixes[k]), std::move(column));
     }
   }
-  io::writePly(soup, out, !input.plyAscii, vertexProperties, faceProperties);
+  geometrycentral::surface::SimplePolygonMesh soup(input.mesh.getFaceVertexList(), input.vertexPositions());
+  input.timer.run("write " + input.outputPath,
+                  [&]() { io::writePly(soup, out, !input.plyAscii, vertexProperties, faceProperties); });
 }
 
 } // namespace

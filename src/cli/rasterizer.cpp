@@ -130,8 +130,31 @@ Fragments rasterize(const TriangleSoup& soup, const Camera& camera, int width, i
     int yBegin = int(std::max(0., std::floor(std::min({s0.y, s1.y, s2.y}))));
     int yEnd = int(std::min(double(height - 1), std::ceil(std::max({s0.y, s1.y, s2.y}))));
     for (int y = yBegin; y <= yEnd; y++) {
-      for (int x = xBegin; x <= xEnd; x++) {
-        double px = x + 0.5, py = y + 0.5;
+      const double py = y + 0.5;
+      // The row's span: each w_i is affine in px along the row, a_i + b_i px, and must be >= 0.
+      // Only samples a pixel either side of the solved span are tested (the test below decides), so
+      // the work is the covered samples plus a constant per row, not the bounding box — a long fan
+      // triangle of a many-sided polygon covers a thin sliver of a large box.
+      double spanLow = -std::numeric_limits<double>::infinity(), spanHigh = -spanLow;
+      auto within = [&](double a, double b) {
+        if (b > 0.) {
+          spanLow = std::max(spanLow, -a / b);
+        } else if (b < 0.) {
+          spanHigh = std::min(spanHigh, -a / b);
+        } else if (a < 0.) {
+          spanHigh = -std::numeric_limits<double>::infinity();
+        }
+      };
+      const double a0 = ((s2.x - s1.x) * (py - s1.y) + s1.x * (s2.y - s1.y)) / area2, b0 = -(s2.y - s1.y) / area2;
+      const double a1 = ((s0.x - s2.x) * (py - s2.y) + s2.x * (s0.y - s2.y)) / area2, b1 = -(s0.y - s2.y) / area2;
+      within(a0, b0);
+      within(a1, b1);
+      within(1. - a0 - a1, -b0 - b1);
+      const double rowBegin = std::max(double(xBegin), std::floor(spanLow - 0.5) - 1.);
+      const double rowEnd = std::min(double(xEnd), std::ceil(spanHigh - 0.5) + 1.);
+      if (!(rowBegin <= rowEnd)) continue;
+      for (int x = int(rowBegin); x <= int(rowEnd); x++) {
+        double px = x + 0.5;
         // Screen-space barycentrics: the sub-triangle areas opposite each corner over the whole.
         double w0 = ((s2.x - s1.x) * (py - s1.y) - (px - s1.x) * (s2.y - s1.y)) / area2;
         double w1 = ((s0.x - s2.x) * (py - s2.y) - (px - s2.x) * (s0.y - s2.y)) / area2;

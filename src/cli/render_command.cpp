@@ -20,15 +20,6 @@ namespace cli {
 
 namespace {
 
-void checkRenderable(const QuantityInfo& q) {
-  bool scalar = q.valueType == ValueType::Real || q.valueType == ValueType::Index;
-  bool onVerticesOrFaces = q.element == ElementKind::Vertex || q.element == ElementKind::Face;
-  if (!scalar || !onVerticesOrFaces) {
-    throw UsageError("render colours by a per-vertex or per-face number, but " + q.name + " is " +
-                     describeQuantityKind(q));
-  }
-}
-
 void checkPngPath(const std::string& path) {
   std::string lower = path;
   std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return char(std::tolower(c)); });
@@ -47,29 +38,48 @@ bool edgesWanted(EdgeMode mode, size_t nFaces, int width, int height) {
 
 int runRender(const RenderOptions& options) {
   const QuantityInfo& quantity = findQuantity(options.quantity);
-  checkRenderable(quantity);
+  checkRenderable(quantity, options.areaMode, options.averageToGiven);
   checkPngPath(options.outputPath);
   AtomicOutputFile::checkTarget(options.outputPath);
 
   StepTimer timer(!options.quiet);
-  SurfaceInput input =
-      timer.run("read " + options.meshPath, [&]() { return readSurfaceFile(options.meshPath, options.manifold); });
-  if (input.mesh->nFaces() == 0) throw std::runtime_error(input.description + ": nothing to draw (the mesh has no faces)");
-  QuantityValues values = timer.run("compute " + quantity.name, [&]() { return computeQuantity(quantity, input); });
+  SurfaceInput input = timer.run("read " + options.mesh.path, [&]() { return readSurfaceFile(options.mesh); });
+  RenderField field = computeRenderField(quantity, input, options.areaMode, options.averageTo, [&](const QuantityInfo& q) {
+    return timer.run("compute " + q.name, [&]() { return computeQuantity(q, input); });
+  });
 
   PictureRequest request;
-  request.perVertex = quantity.element == ElementKind::Vertex;
-  request.values = values.values;
-  request.range = robustColourRange(values.values);
+  request.perVertex = field.perVertex;
+  request.values = std::move(field.values);
+  const bool noise = field.noiseBound >= 0.;
+  if (options.fixedRange) {
+    request.range = fixedColourRange(request.values, options.rangeLow, options.rangeHigh);
+  } else if (noise) {
+    // Zero up to rounding: one colour (the middle of the map), not rounding errors spread over it.
+    request.range = fixedColourRange(request.values, 0., 0.);
+    request.range.clampedCount = 0;
+  } else {
+    request.range = robustColourRange(request.values);
+  }
+  request.map = namedColourMap(options.colourMap, request.range);
   request.surface = fanTriangulate(input.mesh->getFaceVertexList(), vertexPositionList(input));
   request.drawEdges = edgesWanted(options.edges, input.mesh->nFaces(), options.width, options.height);
   request.view = options.view;
   request.width = options.width;
   request.height = options.height;
-  request.title = quantity.name;
-  request.subtitle = std::string(request.perVertex ? "per vertex" : "per face") +
-                     "; colours span the 2nd-98th percentile" +
-                     (request.range.diverging ? ", symmetric about 0" : "");
+  request.title = field.title;
+  std::string rangeNote = options.fixedRange ? formatted("colours span the given range [%g, %g]", options.rangeLow,
+                                                         options.rangeHigh)
+                          : noise             ? std::string("drawn as 0")
+                                              : std::string("colours span the 2nd-98th percentile") +
+                                        (request.range.diverging ? ", symmetric about 0" : "");
+  request.subtitle = field.origin + (field.areaNote.empty() ? "" : "; " + field.areaNote) + "; " + rangeNote;
+  const std::string noiseNote =
+      !noise                  ? std::string()
+      : field.noiseBound == 0. ? std::string("all values are exactly 0")
+                               : formatted("values are rounding noise (|v| <= %.2g, below 1e-8 x the natural scale %.3g)",
+                                           field.noiseBound, field.naturalScale);
+  request.caption = noiseNote;
 
   Image image = timer.run("render", [&]() { return renderPicture(request); });
   timer.run("write " + options.outputPath, [&]() {
@@ -80,11 +90,16 @@ int runRender(const RenderOptions& options) {
 
   if (!options.quiet) {
     const ColourRange& r = request.range;
-    std::cout << formatted("%s (%s): 2nd-98th percentiles [%.6g, %.6g]; %s colour map over [%.6g, %.6g]%s; %zu "
+    std::cout << formatted("%s (%s%s%s): 2nd-98th percentiles [%.6g, %.6g]; %s colour map over [%.6g, %.6g]%s%s; %zu "
                            "values clamped, %zu non-finite drawn grey\n",
-                           quantity.name.c_str(), request.perVertex ? "per vertex, interpolated" : "per face, flat",
-                           r.percentile2, r.percentile98, r.diverging ? "diverging" : "sequential", r.low, r.high,
-                           r.diverging ? " (symmetric about 0)" : "", r.clampedCount, r.nonFiniteCount);
+                           field.title.c_str(), field.origin.c_str(), field.areaNote.empty() ? "" : ", ",
+                           field.areaNote.c_str(), r.percentile2, r.percentile98,
+                           options.colourMap != "auto" ? options.colourMap.c_str()
+                           : r.diverging               ? "diverging"
+                                                       : "sequential",
+                           r.low, r.high, r.diverging ? " (symmetric about 0)" : "",
+                           options.fixedRange ? " (given)" : "", r.clampedCount, r.nonFiniteCount);
+    if (noise) std::cout << noiseNote << "\n";
     std::cout << formatted("wrote %s (%d x %d)\n", options.outputPath.c_str(), options.width, options.height);
   }
   return 0;

@@ -17,9 +17,9 @@ int runBuiltinReport(const TorusParameters& torus, bool quiet) {
   return 0;
 }
 
-int runInfo(const std::string& meshPath, bool manifold, bool quiet) {
+int runInfo(const MeshSource& mesh, bool quiet) {
   StepTimer timer(!quiet);
-  SurfaceInput input = timer.run("read mesh", [&]() { return readSurfaceFile(meshPath, manifold); });
+  SurfaceInput input = timer.run("read mesh", [&]() { return readSurfaceFile(mesh); });
   printSurfaceReport(input, nullptr, timer, std::cout);
   return 0;
 }

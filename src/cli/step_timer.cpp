@@ -1,5 +1,9 @@
 #include "step_timer.h"
 
+#include "cli_errors.h"
+#include "text_format.h"
+
+#include <cmath>
 #include <condition_variable>
 #include <cstdio>
 #include <cstdlib>
@@ -70,12 +74,19 @@ private:
 
 namespace {
 
+// MESHQ_PROGRESS_DELAY: a number of seconds >= 0 (surrounding blanks allowed); unset or empty
+// means 1 s. Anything else is refused rather than silently replaced by the default.
 double progressDelayFromEnvironment() {
   const char* text = std::getenv("MESHQ_PROGRESS_DELAY");
-  if (!text) return 1.;
+  if (!text || std::string(text).find_first_not_of(" \t") == std::string::npos) return 1.;
   char* end = nullptr;
   double seconds = std::strtod(text, &end);
-  return end != text && seconds >= 0. ? seconds : 1.;
+  while (end != text && (*end == ' ' || *end == '\t')) end++;
+  if (end == text || *end != '\0' || !(seconds >= 0.) || !std::isfinite(seconds)) {
+    throw UsageError("MESHQ_PROGRESS_DELAY='" + singleLine(text) +
+                     "': expected a number of seconds >= 0 before a step's progress line appears, e.g. 0.5");
+  }
+  return seconds;
 }
 
 } // namespace

@@ -21,8 +21,22 @@ struct SurfaceInput {
   bool manifoldReader = false;
 };
 
-// Reads `path` with readManifoldSurfaceMesh (manifold) or readSurfaceMesh. Errors name the file.
-SurfaceInput readSurfaceFile(const std::string& path, bool manifold);
+// Where a command reads its mesh from and how.
+struct MeshSource {
+  std::string path;   // a file, or "-" for standard input
+  std::string format; // "obj", "ply", "off", "stl"; empty: from the file name's extension
+  bool manifold = false; // readManifoldSurfaceMesh instead of readSurfaceMesh
+};
+
+// The mesh types the readers know, for --format.
+const std::vector<std::string>& meshFormats();
+
+// Reads the mesh with readManifoldSurfaceMesh (manifold) or readSurfaceMesh, from the file or from
+// standard input. Throws UsageError when the type is unknown: standard input without --format, or
+// a file name without a mesh extension and no --format. Other errors name the file ("<stdin>" for
+// standard input). A file without faces (a point cloud, or faces the reader drops as degenerate)
+// is refused: the readers give an empty mesh for it, on which every quantity is empty.
+SurfaceInput readSurfaceFile(const MeshSource& source);
 
 // The quantity's values on this surface; a library error is re-thrown as
 // "<surface>: cannot compute <quantity>: <reason>" on one line.

@@ -15,6 +15,7 @@ const Rgb kText{40, 40, 48};
 const Rgb kNanGrey{128, 128, 128};
 const Rgb kEdge{30, 30, 36};
 const Rgb kFrame{90, 90, 100};
+const Rgb kWarning{170, 40, 20};
 
 // Light grey, slightly darker towards the bottom.
 Rgb background(int y, int height) {
@@ -62,7 +63,7 @@ Rgb shadeSample(const PictureRequest& request, const ColourMap& map, const Fragm
 void paintSurface(const PictureRequest& request, Image& image, int viewportX, int viewportY, int viewportWidth,
                   int viewportHeight) {
   const int factor = size_t(image.width) * image.height <= (size_t(1) << 22) ? 2 : 1;
-  const ColourMap map = colourMapFor(request.range);
+  const ColourMap& map = request.map;
   Camera camera = fitCamera(request.surface.positions, request.view, viewportX * factor, viewportY * factor,
                             viewportWidth * factor, viewportHeight * factor, 0.04);
   Fragments fragments = rasterize(request.surface, camera, image.width * factor, image.height * factor);
@@ -110,7 +111,7 @@ int colourBarPanelWidth(const ColourRange& range, int scale) {
 
 // The bar (high values at the top), a frame, ticks and labels; a grey "nan" swatch below if needed.
 void paintColourBar(const PictureRequest& request, Image& image, int panelX, int top, int bottom, int scale) {
-  const ColourMap map = colourMapFor(request.range);
+  const ColourMap& map = request.map;
   const int barX = panelX + 6 * scale, barWidth = 10 * scale, barHeight = bottom - top;
   for (int y = top; y < bottom; y++) {
     bool singleValue = request.range.high == request.range.low;
@@ -143,7 +144,8 @@ Image renderPicture(const PictureRequest& request) {
   for (int y = 0; y < image.height; y++) image.fillRectangle(0, y, image.width, 1, background(y, image.height));
 
   const int scale = std::max(1, int(std::lround(std::min(image.height / 300., image.width / 400.))));
-  const int titleHeight = 2 * textHeight(scale) + 6 * scale;
+  const int smallScale = std::max(1, scale / 2);
+  const int titleHeight = 2 * textHeight(scale) + 6 * scale + (request.caption.empty() ? 0 : textHeight(smallScale) + scale);
   const int panelWidth = colourBarPanelWidth(request.range, scale);
   // The surface gets what the title and the colour bar leave, at least one pixel inside the image.
   const int viewportY = std::min(titleHeight, image.height - 1);
@@ -152,7 +154,11 @@ Image renderPicture(const PictureRequest& request) {
   paintSurface(request, image, 0, viewportY, viewportWidth, viewportHeight);
 
   drawText(image, 4 * scale, 3 * scale, request.title, scale, kText);
-  drawText(image, 4 * scale, 4 * scale + textHeight(scale), request.subtitle, std::max(1, scale / 2) , kText);
+  drawText(image, 4 * scale, 4 * scale + textHeight(scale), request.subtitle, smallScale, kText);
+  if (!request.caption.empty()) {
+    drawText(image, 4 * scale, 5 * scale + textHeight(scale) + textHeight(smallScale), request.caption, smallScale,
+             kWarning);
+  }
   const int barTop = viewportY + viewportHeight / 8;
   const int barBottom = image.height - viewportHeight / 8 - 2 * textHeight(scale);
   paintColourBar(request, image, viewportWidth, barTop, std::max(barTop + 2, barBottom), scale);

@@ -20,7 +20,9 @@ struct PictureRequest {
   TriangleSoup surface;
   std::vector<double> values; // per vertex (interpolated) or per polygon (flat)
   bool perVertex = true;
-  ColourRange range; // range.diverging picks cool-to-warm, else viridis
+  ColourRange range;
+  ColourMap map = ColourMap::viridis();
+  std::string caption; // drawn under the subtitle when not empty, e.g. a warning about the values
   bool drawEdges = false; // polygon sides as thin dark lines
   ViewDirection view;
   int width = 800, height = 600;

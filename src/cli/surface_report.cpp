@@ -146,7 +146,7 @@ struct CurvatureRow {
   std::pair<double, double> ExactTorusValues::*exactRange;
 };
 
-void printCurvatures(ReportQuantities& quantities, const ExactTorusValues* exact, std::ostream& out) {
+void printCurvatures(ReportQuantities& quantities, const ExactTorusValues* exact, StepTimer& timer, std::ostream& out) {
   const CurvatureRow rows[] = {
       {"Gaussian K = K_v / A*_v", "vertexGaussianCurvatures", true, &ExactTorusValues::gaussianCurvature},
       {"mean H = H_v / A*_v", "vertexMeanCurvatures", true, &ExactTorusValues::meanCurvature},
@@ -162,8 +162,10 @@ void printCurvatures(ReportQuantities& quantities, const ExactTorusValues* exact
       out << formatted("    %-30s unavailable: %s\n", row.label, (!values.ok ? values : dualAreas).error.c_str());
       continue;
     }
-    Summary s = summarize(row.integrated ? perUnitArea(values.values.values, dualAreas.values.values)
-                                         : values.values.values);
+    Summary s = timer.run(std::string("statistics of ") + row.quantity, [&]() {
+      return summarize(row.integrated ? perUnitArea(values.values.values, dualAreas.values.values)
+                                      : values.values.values);
+    });
     if (s.finiteCount == 0) {
       out << formatted("    %-30s no finite values\n", row.label);
       continue;
@@ -189,12 +191,25 @@ void printSurfaceReport(SurfaceInput& input, const ExactTorusValues* exact, Step
                    mesh.nVertices(), mesh.nEdges(), mesh.nFaces(), faceDegreeDescription(mesh).c_str(),
                    mesh.nHalfedges(), mesh.nCorners());
 
-  size_t components = mesh.nConnectedComponents();
-  size_t loops = boundaryLoopCount(mesh);
-  out << formatted("  topology     chi = %d, genus %d, %zu %s, %zu boundary %s; %s, %s\n", mesh.eulerCharacteristic(),
-                   mesh.genus(), components, plural(components, "component", "components"), loops,
-                   plural(loops, "loop", "loops"), mesh.isManifold() ? "manifold" : "non-manifold",
-                   mesh.isOriented() ? "oriented" : "not oriented");
+  struct Topology {
+    int chi, genus;
+    size_t components, loops;
+    bool manifold, oriented;
+  };
+  Topology topology = timer.run("topology", [&]() {
+    return Topology{mesh.eulerCharacteristic(), mesh.genus(), mesh.nConnectedComponents(), boundaryLoopCount(mesh),
+                    mesh.isManifold(), mesh.isOriented()};
+  });
+  out << formatted("  topology     chi = %d, genus %d, %zu %s, %zu boundary %s; %s, %s\n", topology.chi, topology.genus,
+                   topology.components, plural(topology.components, "component", "components"), topology.loops,
+                   plural(topology.loops, "loop", "loops"), topology.manifold ? "manifold" : "non-manifold",
+                   topology.oriented ? "oriented" : "not oriented");
+  if (!topology.manifold) {
+    // The genus formula (2C − B − (V − E + F)) / 2 assumes a surface: at a non-manifold edge or
+    // vertex it counts the sheets that meet there as handles or holes, and may be negative.
+    out << "               (genus and chi are only counts here: a non-manifold mesh is not a surface, so it has "
+           "no genus)\n";
+  }
 
   ReportQuantities quantities(input, timer);
   const Evaluation& areas = quantities.get("faceAreas");
@@ -212,7 +227,18 @@ void printSurfaceReport(SurfaceInput& input, const ExactTorusValues* exact, Step
   }
 
   printGaussBonnet(mesh, quantities, out);
-  printCurvatures(quantities, exact, out);
+  if (areas.ok) {
+    // A face of zero area (coincident or collinear vertices) has no defined angles: the library
+    // gives its corners conventional angles whose sum need not be π, so Σ K_v is off by that.
+    size_t degenerate = 0;
+    for (double a : areas.values.values) degenerate += a == 0.;
+    if (degenerate > 0) {
+      out << formatted("               (%zu %s of zero area: %s corner angles are undefined, so the sum need not "
+                       "match)\n",
+                       degenerate, plural(degenerate, "face", "faces"), plural(degenerate, "its", "their"));
+    }
+  }
+  printCurvatures(quantities, exact, timer, out);
 
   out << "  timings\n";
   double total = 0.;
