@@ -487,6 +487,22 @@ TEST_F(CliRender, TheSmallestAndAWidePictureHaveTheirSize) {
   }
 }
 
+// In a small picture the overlays give way to the surface: the colour bar's labels and the
+// subtitle are left out, so a sphere in a 96 x 64 picture is about as tall as the picture, not
+// squeezed into what a full-size title block and labelled bar would leave (38 x 44 pixels).
+TEST_F(CliRender, InSmallPicturesTheOverlaysDoNotCrowdOutTheSurface) {
+  ASSERT_TRUE(succeeded(render("sphere.obj", meshq_test::icosphere(3), "vertexDualAreas", "small.png",
+                               {"--size", "96x64", "--quiet"})));
+  Picture p = decodePng(dir.path("small.png"));
+  ASSERT_EQ(p.width, 96);
+  ColourBar bar = findColourBar(p);
+  ASSERT_GE(bar.x, 0); // still a bar, without labels
+  EXPECT_GE(bar.x, 76);
+  Coverage c = surfaceCoverage(p, bar.x - 2, 12); // below the title line
+  EXPECT_GE(c.maxX - c.minX + 1, 44) << "the sphere is squeezed by the overlays";
+  EXPECT_GE(c.maxY - c.minY + 1, 44);
+}
+
 TEST_F(CliRender, DeterministicAndTheViewChangesThePicture) {
   TestMesh mesh = meshq_test::torus(2., 0.7, 24, 12);
   ASSERT_TRUE(succeeded(render("t.obj", mesh, "vertexIndices", "a.png", {"--quiet"})));

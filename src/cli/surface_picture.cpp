@@ -102,15 +102,17 @@ std::vector<double> tickValues(const ColourRange& range) {
   return ticks;
 }
 
-// Width the colour bar panel needs at this text scale.
-int colourBarPanelWidth(const ColourRange& range, int scale) {
+// Width the colour bar panel needs at this text scale, with or without the labels.
+int colourBarPanelWidth(const ColourRange& range, int scale, bool labels) {
+  if (!labels) return 10 * scale + 6 * scale + 4 * scale;
   int labelWidth = textWidth("nan", scale);
   for (double v : tickValues(range)) labelWidth = std::max(labelWidth, textWidth(tickLabel(v), scale));
   return 10 * scale + 6 * scale + 4 * scale + labelWidth + 8 * scale;
 }
 
 // The bar (high values at the top), a frame, ticks and labels; a grey "nan" swatch below if needed.
-void paintColourBar(const PictureRequest& request, Image& image, int panelX, int top, int bottom, int scale) {
+void paintColourBar(const PictureRequest& request, Image& image, int panelX, int top, int bottom, int scale,
+                    bool labels) {
   const ColourMap& map = request.map;
   const int barX = panelX + 6 * scale, barWidth = 10 * scale, barHeight = bottom - top;
   for (int y = top; y < bottom; y++) {
@@ -126,13 +128,14 @@ void paintColourBar(const PictureRequest& request, Image& image, int panelX, int
     double t = request.range.normalized(value);
     int y = top + int(std::lround((1. - t) * (barHeight - 1)));
     image.fillRectangle(barX + barWidth, y, 3 * scale, std::max(1, scale / 2), kFrame);
+    if (!labels) continue;
     drawText(image, barX + barWidth + 4 * scale, y - textHeight(scale) / 2 + scale / 2, tickLabel(value), scale,
              kText);
   }
   if (request.range.nonFiniteCount > 0) {
     int swatchY = bottom + 4 * scale;
     image.fillRectangle(barX, swatchY, barWidth, barWidth, kNanGrey);
-    drawText(image, barX + barWidth + 4 * scale, swatchY + barWidth / 2 - textHeight(scale) / 2 + scale / 2, "nan",
+    if (labels) drawText(image, barX + barWidth + 4 * scale, swatchY + barWidth / 2 - textHeight(scale) / 2 + scale / 2, "nan",
              scale, kText);
   }
 }
@@ -145,23 +148,32 @@ Image renderPicture(const PictureRequest& request) {
 
   const int scale = std::max(1, int(std::lround(std::min(image.height / 300., image.width / 400.))));
   const int smallScale = std::max(1, scale / 2);
-  const int titleHeight = 2 * textHeight(scale) + 6 * scale + (request.caption.empty() ? 0 : textHeight(smallScale) + scale);
-  const int panelWidth = colourBarPanelWidth(request.range, scale);
+  // Overlays take at most a third of the width (the colour bar panel) and a fifth of the height
+  // (the title block), so in small pictures they do not crowd out the surface: first the bar's
+  // labels, then the bar, the subtitle and caption, then the title are left out.
+  const bool barLabels = colourBarPanelWidth(request.range, scale, true) <= image.width / 3;
+  const bool bar = barLabels || colourBarPanelWidth(request.range, scale, false) <= image.width / 3;
+  const int fullTitleHeight =
+      2 * textHeight(scale) + 6 * scale + (request.caption.empty() ? 0 : textHeight(smallScale) + scale);
+  const bool subtitles = fullTitleHeight <= image.height / 5;
+  const bool title = subtitles || textHeight(scale) + 4 * scale <= image.height / 5;
+  const int titleHeight = subtitles ? fullTitleHeight : title ? textHeight(scale) + 4 * scale : 0;
+  const int panelWidth = bar ? colourBarPanelWidth(request.range, scale, barLabels) : 0;
   // The surface gets what the title and the colour bar leave, at least one pixel inside the image.
   const int viewportY = std::min(titleHeight, image.height - 1);
   const int viewportWidth = std::max(1, image.width - panelWidth);
   const int viewportHeight = image.height - viewportY;
   paintSurface(request, image, 0, viewportY, viewportWidth, viewportHeight);
 
-  drawText(image, 4 * scale, 3 * scale, request.title, scale, kText);
-  drawText(image, 4 * scale, 4 * scale + textHeight(scale), request.subtitle, smallScale, kText);
-  if (!request.caption.empty()) {
+  if (title) drawText(image, 4 * scale, 3 * scale, request.title, scale, kText);
+  if (subtitles) drawText(image, 4 * scale, 4 * scale + textHeight(scale), request.subtitle, smallScale, kText);
+  if (subtitles && !request.caption.empty()) {
     drawText(image, 4 * scale, 5 * scale + textHeight(scale) + textHeight(smallScale), request.caption, smallScale,
              kWarning);
   }
   const int barTop = viewportY + viewportHeight / 8;
   const int barBottom = image.height - viewportHeight / 8 - 2 * textHeight(scale);
-  paintColourBar(request, image, viewportWidth, barTop, std::max(barTop + 2, barBottom), scale);
+  if (bar) paintColourBar(request, image, viewportWidth, barTop, std::max(barTop + 2, barBottom), scale, barLabels);
   return image;
 }
 
