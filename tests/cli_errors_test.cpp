@@ -178,6 +178,8 @@ TEST_F(CliErrors, CommandLineMistakes) {
   EXPECT_TRUE(contains(line, "--resolution")) << line;
 }
 
+CliLaunch withDelay(const std::string& delay) { return CliLaunch{"/dev/null", {"MESHQ_PROGRESS_DELAY=" + delay}}; }
+
 // Options that would be silently ignored, or would draw nothing, are refused before any work.
 TEST_F(CliErrors, IgnoredOrMeaninglessOptionsAreRefused) {
   for (const char* view : {"nan,0", "inf,0", "0,-inf", "0,nan", "10,95"}) {
@@ -193,18 +195,19 @@ TEST_F(CliErrors, IgnoredOrMeaninglessOptionsAreRefused) {
   EXPECT_TRUE(contains(line, "--resolution")) << line;
   for (const char* delay : {"soon", "-1", "2s", "nan"}) {
     std::vector<std::string> before = dir.entries();
-    CliResult r = runCli({"info", path("tet.obj")}, CliLaunch{"/dev/null", {std::string("MESHQ_PROGRESS_DELAY=") + delay}});
+    CliResult r = runCli({"info", path("tet.obj")}, withDelay(delay));
     EXPECT_EQ(r.exitCode, 2) << delay;
     EXPECT_TRUE(contains(r.err, "MESHQ_PROGRESS_DELAY='" + std::string(delay) + "'")) << r.err;
     EXPECT_EQ(r.out, "");
   }
   // Accepted: a number, with blanks around it; an empty value means the default.
   for (const char* delay : {"0.5", " 2 ", ""}) {
-    EXPECT_TRUE(succeeded(runCli({"info", path("tet.obj")}, CliLaunch{"/dev/null", {std::string("MESHQ_PROGRESS_DELAY=") + delay}})))
+    EXPECT_TRUE(succeeded(runCli({"info", path("tet.obj")}, withDelay(delay))))
         << "'" << delay << "'";
   }
   // --ascii with .ply still works.
-  EXPECT_TRUE(succeeded(runCli({"compute", path("tet.obj"), "-q", "faceAreas", "-o", path("a.ply"), "--ascii", "--quiet"})));
+  EXPECT_TRUE(
+      succeeded(runCli({"compute", path("tet.obj"), "-q", "faceAreas", "-o", path("a.ply"), "--ascii", "--quiet"})));
 }
 
 // A file with vertices but no faces reads as an empty mesh (the library readers keep that); the
@@ -224,7 +227,8 @@ TEST_F(CliErrors, FilesWithoutFacesAreRefused) {
     EXPECT_TRUE(contains(line, expected)) << line;
     line = expectFailure({"compute", path(file), "-q", "vertexPositions", "-o", path("out.csv")}, 1, "out.csv");
     EXPECT_TRUE(contains(line, expected)) << line;
-    line = expectFailure({"compute", path(file), "--manifold", "-q", "faceAreas", "-o", path("out.json")}, 1, "out.json");
+    line = expectFailure({"compute", path(file), "--manifold", "-q", "faceAreas", "-o", path("out.json")}, 1,
+                         "out.json");
     EXPECT_TRUE(contains(line, expected)) << line;
     line = expectFailure({"render", path(file), "-q", "vertexIndices", "-o", path("out.png")}, 1, "out.png");
     EXPECT_TRUE(contains(line, expected)) << line;

@@ -12,7 +12,9 @@
 namespace meshq_cli_test {
 namespace {
 
-bool startsWith(const std::string& text, const std::string& prefix) { return text.compare(0, prefix.size(), prefix) == 0; }
+bool startsWith(const std::string& text, const std::string& prefix) {
+  return text.compare(0, prefix.size(), prefix) == 0;
+}
 
 // Entries of the directory whose name starts with `prefix`.
 std::vector<std::string> entriesStartingWith(const TempDir& dir, const std::string& prefix) {

@@ -128,7 +128,9 @@ TestMesh twoIcosahedra() {
   for (int k = 0; k < 2; k++) {
     const double scale = k == 0 ? 1. : 2., shift = k == 0 ? -2. : 3.;
     size_t offset = both.positions.size();
-    for (const geometrycentral::Vector3& p : small.positions) both.positions.push_back(p * scale + geometrycentral::Vector3{shift, 0., 0.});
+    for (const geometrycentral::Vector3& p : small.positions) {
+      both.positions.push_back(p * scale + geometrycentral::Vector3{shift, 0., 0.});
+    }
     for (std::vector<size_t> f : small.polygons) {
       for (size_t& v : f) v += offset;
       both.polygons.push_back(f);
@@ -203,7 +205,8 @@ TEST_F(CliRender, IntegratedCurvaturesAreDrawnPerUnitAreaByDefault) {
   EXPECT_NEAR(double(bigBright) / smallBright, 0.25, 0.03);
 
   r = render("two.obj", {}, "vertexGaussianCurvatures", "integrated.png",
-             {"--integrated", "--range", rangeUpTo(geometrycentral::PI / 3. / 0.8), "--colormap", "greys", "--view", "0,0", "--edges", "off"});
+             {"--integrated", "--range", rangeUpTo(geometrycentral::PI / 3. / 0.8), "--colormap", "greys", "--view",
+              "0,0", "--edges", "off"});
   ASSERT_TRUE(succeeded(r));
   EXPECT_NE(r.out.find("integrated over the dual cells"), std::string::npos) << r.out;
   Picture integrated = decodePng(dir.path("integrated.png"));
@@ -237,8 +240,10 @@ TEST_F(CliRender, AGivenRangeGivesTheSameColourBarForDifferentMeshes) {
     }
     return pixels;
   };
-  ASSERT_TRUE(succeeded(render("sphere.obj", meshq_test::icosphere(2), "vertexDualAreas", "a.png", {"--range", "0,0.1", "--quiet"})));
-  CliResult r = render("torus.obj", meshq_test::torus(3., 1., 24, 12), "vertexDualAreas", "b.png", {"--range", "0,0.1"});
+  ASSERT_TRUE(succeeded(
+      render("sphere.obj", meshq_test::icosphere(2), "vertexDualAreas", "a.png", {"--range", "0,0.1", "--quiet"})));
+  CliResult r =
+      render("torus.obj", meshq_test::torus(3., 1., 24, 12), "vertexDualAreas", "b.png", {"--range", "0,0.1"});
   ASSERT_TRUE(succeeded(r));
   EXPECT_NE(r.out.find("colour map over [0, 0.1] (given)"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("288 values clamped"), std::string::npos) << r.out; // every dual area of this torus is > 0.1
@@ -280,7 +285,9 @@ TEST_F(CliRender, AGivenRangeGivesTheSameColourBarForDifferentMeshes) {
 // full-range map of the rounding errors.
 TEST_F(CliRender, RoundingNoiseIsDrawnAsOneColourWithACaption) {
   TestMesh grid = meshq_test::planarGrid(12, 9);
-  for (geometrycentral::Vector3& p : grid.positions) p = geometrycentral::Vector3{0.37 * p.x + 0.11 * p.y, 0.91 * p.y, 0.};
+  for (geometrycentral::Vector3& p : grid.positions) {
+    p = geometrycentral::Vector3{0.37 * p.x + 0.11 * p.y, 0.91 * p.y, 0.};
+  }
   CliResult r = render("flat.obj", grid, "vertexGaussianCurvatures", "flat.png", {"--edges", "off"});
   ASSERT_TRUE(succeeded(r));
   EXPECT_TRUE(r.out.find("values are rounding noise") != std::string::npos ||
@@ -501,6 +508,27 @@ TEST_F(CliRender, InSmallPicturesTheOverlaysDoNotCrowdOutTheSurface) {
   Coverage c = surfaceCoverage(p, bar.x - 2, 12); // below the title line
   EXPECT_GE(c.maxX - c.minX + 1, 44) << "the sphere is squeezed by the overlays";
   EXPECT_GE(c.maxY - c.minY + 1, 44);
+}
+
+// Without --up, a mesh tallest along z is drawn z-up (a y-up camera would look at it lying down,
+// from below); the report says which axis was chosen and why.
+TEST_F(CliRender, TheUpAxisIsChosenFromTheMeshUnlessGiven) {
+  TestMesh tall = meshq_test::cylinder(0.5, 3., 32, 12); // axis z, 3 tall, 1 wide
+  CliResult r = render("tall.obj", tall, "vertexIndices", "auto.png", {"--view", "90,0"});
+  ASSERT_TRUE(succeeded(r));
+  EXPECT_NE(r.out.find("+z up (chosen: the bounding box is tallest along z)"), std::string::npos) << r.out;
+  r = render("tall.obj", tall, "vertexIndices", "y.png", {"--view", "90,0", "--up", "y"});
+  ASSERT_TRUE(succeeded(r));
+  EXPECT_NE(r.out.find("+y up (given)"), std::string::npos) << r.out;
+  Picture upright = decodePng(dir.path("auto.png")), lying = decodePng(dir.path("y.png"));
+  Coverage a = surfaceCoverage(upright, findColourBar(upright).x - 60, upright.height / 8);
+  Coverage b = surfaceCoverage(lying, findColourBar(lying).x - 60, lying.height / 8);
+  EXPECT_GT(a.maxY - a.minY, 2 * (a.maxX - a.minX)) << "z-up: the cylinder stands";
+  EXPECT_GT(b.maxX - b.minX, 2 * (b.maxY - b.minY)) << "y-up: the cylinder lies";
+  // A torus about z is flat along z: y stays up.
+  r = render("torus.obj", meshq_test::torus(2., 0.7, 24, 12), "vertexIndices", "t.png", {});
+  ASSERT_TRUE(succeeded(r));
+  EXPECT_NE(r.out.find("+y up (chosen: the default"), std::string::npos) << r.out;
 }
 
 TEST_F(CliRender, DeterministicAndTheViewChangesThePicture) {

@@ -44,7 +44,9 @@ ViewDirection parseView(const std::vector<double>& view) {
 
 UsageError unknownCommand(const std::string& word, const CLI::App& app) {
   std::vector<std::string> names;
-  for (const CLI::App* command : app.get_subcommands([](const CLI::App*) { return true; })) names.push_back(command->get_name());
+  for (const CLI::App* command : app.get_subcommands([](const CLI::App*) { return true; })) {
+    names.push_back(command->get_name());
+  }
   std::string message = "unknown command '" + word + "'";
   std::string suggestion = closestName(word, names);
   if (!suggestion.empty()) {
@@ -70,14 +72,15 @@ int runCommandLine(int argc, char** argv) {
   bool quiet = false;
   app.add_flag("--quiet", quiet, "no progress lines and no status messages (errors are still printed)");
   TorusParameters torus;
-  CLI::Option* resolution =
-      app.add_option("--resolution", torus.tubeSegments, "built-in torus: segments around the tube (2x around the axis)")
-          ->check(CLI::Range(3, 1024))
-          ->capture_default_str();
+  CLI::Option* resolution = app.add_option("--resolution", torus.tubeSegments,
+                                            "built-in torus: segments around the tube (2x around the axis)")
+                                 ->check(CLI::Range(3, 1024))
+                                 ->capture_default_str();
 
   MeshSource mesh;
   auto addMeshArguments = [&](CLI::App* command) {
-    command->add_option("mesh", mesh.path, "mesh file: .obj, .ply, .off or .stl; - reads standard input (with --format)")
+    command
+        ->add_option("mesh", mesh.path, "mesh file: .obj, .ply, .off or .stl; - reads standard input (with --format)")
         ->required();
     command->add_option("--format", mesh.format, "the mesh file's type, instead of the one its extension names")
         ->check(CLI::IsMember(meshFormats()));
@@ -118,9 +121,10 @@ int runCommandLine(int argc, char** argv) {
       ->delimiter(',')
       ->expected(2)
       ->capture_default_str();
-  std::string up = "y";
-  renderCommand->add_option("--up", up, "the axis that points up in the picture")
-      ->check(CLI::IsMember({"x", "y", "z"}))
+  std::string up = "auto";
+  renderCommand->add_option("--up", up, "the axis that points up in the picture; auto: z for meshes tallest along z, "
+                                        "else y")
+      ->check(CLI::IsMember({"auto", "x", "y", "z"}))
       ->capture_default_str();
   renderCommand->add_option("--edges", edges, "draw the mesh edges: auto (when faces are large enough), on, off")
       ->check(CLI::IsMember({"auto", "on", "off"}))
@@ -133,9 +137,10 @@ int runCommandLine(int argc, char** argv) {
   renderCommand->add_flag("--integrated", integrated, "draw integrated curvatures as they are, not per unit area")
       ->excludes(perAreaFlag);
   std::string averageTo = "vertices";
-  CLI::Option* averageOption = renderCommand->add_option("--average-to", averageTo, "edge, halfedge and corner quantities: average onto")
-      ->check(CLI::IsMember({"vertices", "faces"}))
-      ->capture_default_str();
+  CLI::Option* averageOption =
+      renderCommand->add_option("--average-to", averageTo, "edge, halfedge and corner quantities: average onto")
+          ->check(CLI::IsMember({"vertices", "faces"}))
+          ->capture_default_str();
   std::vector<double> range;
   renderCommand->add_option("--range", range, "LO,HI: the values the colour map spans (default: 2nd-98th percentile)")
       ->delimiter(',')
@@ -187,7 +192,7 @@ int runCommandLine(int argc, char** argv) {
         throw UsageError(formatted("--range %g,%g: expected finite LO < HI", range[0], range[1]));
       }
     }
-    render.view.upAxis = up[0] - 'x';
+    render.view.upAxis = up == "auto" ? -1 : up[0] - 'x';
     return runRender(render);
   }
   return runBuiltinReport(torus, quiet);

@@ -69,7 +69,8 @@ public:
 
 private:
   [[noreturn]] void fail(const std::string& what) {
-    throw std::runtime_error(what + " for the .csv columns" + (errno ? std::string(" (") + std::strerror(errno) + ")" : ""));
+    const std::string reason = errno ? std::string(" (") + std::strerror(errno) + ")" : "";
+    throw std::runtime_error(what + " for the .csv columns" + reason);
   }
   std::FILE* file = nullptr;
   std::vector<double> buffer;

@@ -57,6 +57,24 @@ Vector3 towardsEyeDirection(const ViewDirection& view, Vector3& upAxis) {
 
 } // namespace
 
+int chooseUpAxis(const std::vector<Vector3>& positions, std::string& reason) {
+  double low[3] = {0., 0., 0.}, high[3] = {0., 0., 0.};
+  for (size_t i = 0; i < positions.size(); i++) {
+    const double p[3] = {positions[i].x, positions[i].y, positions[i].z};
+    for (int k = 0; k < 3; k++) {
+      low[k] = i == 0 ? p[k] : std::min(low[k], p[k]);
+      high[k] = i == 0 ? p[k] : std::max(high[k], p[k]);
+    }
+  }
+  const double x = high[0] - low[0], y = high[1] - low[1], z = high[2] - low[2];
+  if (z >= x && z >= 1.25 * y) {
+    reason = "chosen: the bounding box is tallest along z";
+    return 2;
+  }
+  reason = "chosen: the default, the bounding box is not tallest along z";
+  return 1;
+}
+
 Camera fitCamera(const std::vector<Vector3>& positions, const ViewDirection& view, double viewportX,
                  double viewportY, double viewportWidth, double viewportHeight, double margin) {
   Vector3 low{0., 0., 0.}, high{0., 0., 0.};

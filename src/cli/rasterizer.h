@@ -6,6 +6,7 @@
 #include "geometrycentral/utilities/vector3.h"
 
 #include <array>
+#include <string>
 #include <cstdint>
 #include <vector>
 
@@ -26,7 +27,8 @@ TriangleSoup fanTriangulate(const std::vector<std::vector<size_t>>& polygons, co
 
 // Where the camera looks from: azimuth around the up axis (0 = from the front, positive towards
 // the right) and elevation above the horizon, in degrees (elevation is kept within ±89°), and the
-// coordinate axis that points up in the picture: 0 = +x, 1 = +y, 2 = +z.
+// coordinate axis that points up in the picture: 0 = +x, 1 = +y, 2 = +z (−1: not chosen yet, see
+// chooseUpAxis).
 struct ViewDirection {
   double azimuthDegrees = 25.;
   double elevationDegrees = 20.;
@@ -43,6 +45,11 @@ struct Camera {
   // Screen position (x right, y down) and view depth of p.
   Vector3 project(const Vector3& p) const;
 };
+// The up axis for a mesh whose user did not choose one: +z when the bounding box is tallest along z
+// and at least 1.25 times as tall as along y (scans and CAD models are often z-up), else +y (the
+// OBJ convention). `reason` says which rule decided, for the report.
+int chooseUpAxis(const std::vector<Vector3>& positions, std::string& reason);
+
 Camera fitCamera(const std::vector<Vector3>& positions, const ViewDirection& view, double viewportX,
                  double viewportY, double viewportWidth, double viewportHeight, double margin);
 

@@ -44,9 +44,10 @@ int runRender(const RenderOptions& options) {
 
   StepTimer timer(!options.quiet);
   SurfaceInput input = timer.run("read " + options.mesh.path, [&]() { return readSurfaceFile(options.mesh); });
-  RenderField field = computeRenderField(quantity, input, options.areaMode, options.averageTo, [&](const QuantityInfo& q) {
+  auto compute = [&](const QuantityInfo& q) {
     return timer.run("compute " + q.name, [&]() { return computeQuantity(q, input); });
-  });
+  };
+  RenderField field = computeRenderField(quantity, input, options.areaMode, options.averageTo, compute);
 
   PictureRequest request;
   request.perVertex = field.perVertex;
@@ -65,6 +66,8 @@ int runRender(const RenderOptions& options) {
   request.surface = fanTriangulate(input.mesh->getFaceVertexList(), vertexPositionList(input));
   request.drawEdges = edgesWanted(options.edges, input.mesh->nFaces(), options.width, options.height);
   request.view = options.view;
+  std::string upReason = "given";
+  if (request.view.upAxis < 0) request.view.upAxis = chooseUpAxis(request.surface.positions, upReason);
   request.width = options.width;
   request.height = options.height;
   request.title = field.title;
@@ -74,11 +77,13 @@ int runRender(const RenderOptions& options) {
                                               : std::string("colours span the 2nd-98th percentile") +
                                         (request.range.diverging ? ", symmetric about 0" : "");
   request.subtitle = field.origin + (field.areaNote.empty() ? "" : "; " + field.areaNote) + "; " + rangeNote;
-  const std::string noiseNote =
-      !noise                  ? std::string()
-      : field.noiseBound == 0. ? std::string("all values are exactly 0")
-                               : formatted("values are rounding noise (|v| <= %.2g, below 1e-8 x the natural scale %.3g)",
-                                           field.noiseBound, field.naturalScale);
+  std::string noiseNote;
+  if (noise && field.noiseBound == 0.) {
+    noiseNote = "all values are exactly 0";
+  } else if (noise) {
+    noiseNote = formatted("values are rounding noise (|v| <= %.2g, below 1e-8 x the natural scale %.3g)",
+                          field.noiseBound, field.naturalScale);
+  }
   request.caption = noiseNote;
 
   Image image = timer.run("render", [&]() { return renderPicture(request); });
@@ -100,6 +105,8 @@ int runRender(const RenderOptions& options) {
                            r.low, r.high, r.diverging ? " (symmetric about 0)" : "",
                            options.fixedRange ? " (given)" : "", r.clampedCount, r.nonFiniteCount);
     if (noise) std::cout << noiseNote << "\n";
+    std::cout << formatted("view: azimuth %g, elevation %g, +%c up (%s)\n", request.view.azimuthDegrees,
+                           request.view.elevationDegrees, char('x' + request.view.upAxis), upReason.c_str());
     std::cout << formatted("wrote %s (%d x %d)\n", options.outputPath.c_str(), options.width, options.height);
   }
   return 0;

@@ -78,7 +78,8 @@ void checkRenderable(const QuantityInfo& q, AreaMode mode, bool averageToGiven) 
   }
   bool onVerticesOrFaces = q.element == ElementKind::Vertex || q.element == ElementKind::Face;
   if (mode == AreaMode::PerArea && !onVerticesOrFaces) {
-    throw UsageError("--per-area divides a per-vertex quantity by the dual areas or a per-face one by the face areas; " +
+    throw UsageError("--per-area divides a per-vertex quantity by the dual areas or a per-face one by the face "
+                     "areas; " +
                      q.name + " is " + describeQuantityKind(q));
   }
   if (mode == AreaMode::Integrated && !isIntegratedQuantity(q.name)) {
@@ -170,7 +171,8 @@ RenderField computeRenderField(const QuantityInfo& quantity, SurfaceInput& input
     field.areaNote = "per unit area (divided by " + areaName + ")";
     lengthPower -= 2;
   } else if (known && dimension->second.integrated) {
-    field.areaNote = field.perVertex ? "integrated over the dual cells (--integrated)" : "integrated over the faces (--integrated)";
+    field.areaNote = field.perVertex ? "integrated over the dual cells (--integrated)"
+                                     : "integrated over the faces (--integrated)";
   }
 
   if (known) {
@@ -185,7 +187,9 @@ RenderField computeRenderField(const QuantityInfo& quantity, SurfaceInput& input
       anyFinite = true;
       largest = std::max(largest, std::fabs(v));
     }
-    if (anyFinite && std::isfinite(field.naturalScale) && largest <= 1e-8 * field.naturalScale) field.noiseBound = largest;
+    if (anyFinite && std::isfinite(field.naturalScale) && largest <= 1e-8 * field.naturalScale) {
+      field.noiseBound = largest;
+    }
   }
   field.values = std::move(values);
   return field;

@@ -135,8 +135,10 @@ void paintColourBar(const PictureRequest& request, Image& image, int panelX, int
   if (request.range.nonFiniteCount > 0) {
     int swatchY = bottom + 4 * scale;
     image.fillRectangle(barX, swatchY, barWidth, barWidth, kNanGrey);
-    if (labels) drawText(image, barX + barWidth + 4 * scale, swatchY + barWidth / 2 - textHeight(scale) / 2 + scale / 2, "nan",
-             scale, kText);
+    if (labels) {
+      drawText(image, barX + barWidth + 4 * scale, swatchY + barWidth / 2 - textHeight(scale) / 2 + scale / 2, "nan",
+               scale, kText);
+    }
   }
 }
 
