@@ -457,8 +457,9 @@ TEST_F(CliRender, NoFiniteValueAtAllGivesAGreyPicture) {
 }
 
 // A 16,000-sided polygon is drawn as a fan of 15,998 long, thin triangles, each with a bounding box
-// of about half the picture: visiting every box sample took 15 s; visiting each row's covered span
-// takes well under a second. The disc must still be drawn whole.
+// of about half the picture: visiting every box sample took 15 s on a quiet machine (64 s on a
+// loaded one); visiting each row's covered span takes about a second (5 s loaded), so the bound
+// leaves room for a busy machine and still fails the old rasterizer. The disc must be drawn whole.
 TEST_F(CliRender, AManySidedPolygonRendersInTimeProportionalToItsPixels) {
   TestMesh disc;
   const int n = 16000;
@@ -473,7 +474,7 @@ TEST_F(CliRender, AManySidedPolygonRendersInTimeProportionalToItsPixels) {
   CliResult r = render("disc.obj", disc, "faceAreas", "disc.png", {"--view", "0,0", "--quiet"});
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   ASSERT_TRUE(succeeded(r));
-  EXPECT_LT(seconds, 5.) << "rendering a 16,000-gon took " << seconds << " s";
+  EXPECT_LT(seconds, 10.) << "rendering a 16,000-gon took " << seconds << " s";
   Picture p = decodePng(dir.path("disc.png"));
   ColourBar bar = findColourBar(p);
   ASSERT_GE(bar.x, 0);

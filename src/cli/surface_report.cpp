@@ -243,10 +243,10 @@ void printSurfaceReport(SurfaceInput& input, const ExactTorusValues* exact, Step
   out << "  timings\n";
   double total = 0.;
   for (const auto& step : timer.steps()) {
-    out << formatted("    %-36s %10s\n", step.first.c_str(), formatDuration(step.second).c_str());
+    out << formatted("    %-44s %10s\n", step.first.c_str(), formatDuration(step.second).c_str());
     total += step.second;
   }
-  out << formatted("    %-36s %10s\n", "total", formatDuration(total).c_str());
+  out << formatted("    %-44s %10s\n", "total", formatDuration(total).c_str());
 }
 
 } // namespace cli
