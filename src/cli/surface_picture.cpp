@@ -15,6 +15,7 @@ const Rgb kText{40, 40, 48};
 const Rgb kNanGrey{128, 128, 128};
 const Rgb kEdge{30, 30, 36};
 const Rgb kFrame{90, 90, 100};
+const Rgb kWarning{170, 40, 20};
 
 // Light grey, slightly darker towards the bottom.
 Rgb background(int y, int height) {
@@ -62,7 +63,7 @@ Rgb shadeSample(const PictureRequest& request, const ColourMap& map, const Fragm
 void paintSurface(const PictureRequest& request, Image& image, int viewportX, int viewportY, int viewportWidth,
                   int viewportHeight) {
   const int factor = size_t(image.width) * image.height <= (size_t(1) << 22) ? 2 : 1;
-  const ColourMap map = colourMapFor(request.range);
+  const ColourMap& map = request.map;
   Camera camera = fitCamera(request.surface.positions, request.view, viewportX * factor, viewportY * factor,
                             viewportWidth * factor, viewportHeight * factor, 0.04);
   Fragments fragments = rasterize(request.surface, camera, image.width * factor, image.height * factor);
@@ -101,16 +102,18 @@ std::vector<double> tickValues(const ColourRange& range) {
   return ticks;
 }
 
-// Width the colour bar panel needs at this text scale.
-int colourBarPanelWidth(const ColourRange& range, int scale) {
+// Width the colour bar panel needs at this text scale, with or without the labels.
+int colourBarPanelWidth(const ColourRange& range, int scale, bool labels) {
+  if (!labels) return 10 * scale + 6 * scale + 4 * scale;
   int labelWidth = textWidth("nan", scale);
   for (double v : tickValues(range)) labelWidth = std::max(labelWidth, textWidth(tickLabel(v), scale));
   return 10 * scale + 6 * scale + 4 * scale + labelWidth + 8 * scale;
 }
 
 // The bar (high values at the top), a frame, ticks and labels; a grey "nan" swatch below if needed.
-void paintColourBar(const PictureRequest& request, Image& image, int panelX, int top, int bottom, int scale) {
-  const ColourMap map = colourMapFor(request.range);
+void paintColourBar(const PictureRequest& request, Image& image, int panelX, int top, int bottom, int scale,
+                    bool labels) {
+  const ColourMap& map = request.map;
   const int barX = panelX + 6 * scale, barWidth = 10 * scale, barHeight = bottom - top;
   for (int y = top; y < bottom; y++) {
     bool singleValue = request.range.high == request.range.low;
@@ -125,14 +128,17 @@ void paintColourBar(const PictureRequest& request, Image& image, int panelX, int
     double t = request.range.normalized(value);
     int y = top + int(std::lround((1. - t) * (barHeight - 1)));
     image.fillRectangle(barX + barWidth, y, 3 * scale, std::max(1, scale / 2), kFrame);
+    if (!labels) continue;
     drawText(image, barX + barWidth + 4 * scale, y - textHeight(scale) / 2 + scale / 2, tickLabel(value), scale,
              kText);
   }
   if (request.range.nonFiniteCount > 0) {
     int swatchY = bottom + 4 * scale;
     image.fillRectangle(barX, swatchY, barWidth, barWidth, kNanGrey);
-    drawText(image, barX + barWidth + 4 * scale, swatchY + barWidth / 2 - textHeight(scale) / 2 + scale / 2, "nan",
-             scale, kText);
+    if (labels) {
+      drawText(image, barX + barWidth + 4 * scale, swatchY + barWidth / 2 - textHeight(scale) / 2 + scale / 2, "nan",
+               scale, kText);
+    }
   }
 }
 
@@ -143,19 +149,33 @@ Image renderPicture(const PictureRequest& request) {
   for (int y = 0; y < image.height; y++) image.fillRectangle(0, y, image.width, 1, background(y, image.height));
 
   const int scale = std::max(1, int(std::lround(std::min(image.height / 300., image.width / 400.))));
-  const int titleHeight = 2 * textHeight(scale) + 6 * scale;
-  const int panelWidth = colourBarPanelWidth(request.range, scale);
+  const int smallScale = std::max(1, scale / 2);
+  // Overlays take at most a third of the width (the colour bar panel) and a fifth of the height
+  // (the title block), so in small pictures they do not crowd out the surface: first the bar's
+  // labels, then the bar, the subtitle and caption, then the title are left out.
+  const bool barLabels = colourBarPanelWidth(request.range, scale, true) <= image.width / 3;
+  const bool bar = barLabels || colourBarPanelWidth(request.range, scale, false) <= image.width / 3;
+  const int fullTitleHeight =
+      2 * textHeight(scale) + 6 * scale + (request.caption.empty() ? 0 : textHeight(smallScale) + scale);
+  const bool subtitles = fullTitleHeight <= image.height / 5;
+  const bool title = subtitles || textHeight(scale) + 4 * scale <= image.height / 5;
+  const int titleHeight = subtitles ? fullTitleHeight : title ? textHeight(scale) + 4 * scale : 0;
+  const int panelWidth = bar ? colourBarPanelWidth(request.range, scale, barLabels) : 0;
   // The surface gets what the title and the colour bar leave, at least one pixel inside the image.
   const int viewportY = std::min(titleHeight, image.height - 1);
   const int viewportWidth = std::max(1, image.width - panelWidth);
   const int viewportHeight = image.height - viewportY;
   paintSurface(request, image, 0, viewportY, viewportWidth, viewportHeight);
 
-  drawText(image, 4 * scale, 3 * scale, request.title, scale, kText);
-  drawText(image, 4 * scale, 4 * scale + textHeight(scale), request.subtitle, std::max(1, scale / 2) , kText);
+  if (title) drawText(image, 4 * scale, 3 * scale, request.title, scale, kText);
+  if (subtitles) drawText(image, 4 * scale, 4 * scale + textHeight(scale), request.subtitle, smallScale, kText);
+  if (subtitles && !request.caption.empty()) {
+    drawText(image, 4 * scale, 5 * scale + textHeight(scale) + textHeight(smallScale), request.caption, smallScale,
+             kWarning);
+  }
   const int barTop = viewportY + viewportHeight / 8;
   const int barBottom = image.height - viewportHeight / 8 - 2 * textHeight(scale);
-  paintColourBar(request, image, viewportWidth, barTop, std::max(barTop + 2, barBottom), scale);
+  if (bar) paintColourBar(request, image, viewportWidth, barTop, std::max(barTop + 2, barBottom), scale, barLabels);
   return image;
 }
 
