@@ -2,6 +2,8 @@
 
 #include "geometrycentral/surface/base_geometry_interface.h"
 
+#include <exception>
+
 namespace geometrycentral {
 namespace surface {
 
@@ -9,12 +11,22 @@ BaseGeometryInterface::BaseGeometryInterface(SurfaceMesh& mesh_) : mesh(mesh_) {
 
 BaseGeometryInterface::~BaseGeometryInterface() {}
 
+// Marks everything stale, then recomputes the required quantities in declaration order. One that
+// throws stays not computed (its buffer and count as they were, see DependentQuantity) and the
+// others are still recomputed; the first exception is rethrown once all have been tried.
 void BaseGeometryInterface::refreshQuantities() {
   std::lock_guard<std::recursive_mutex> lock(cacheMutex);
   for (DependentQuantity* q : quantities) q->computed = false;
+  std::exception_ptr firstError;
   for (DependentQuantity* q : quantities) {
-    if (q->requireCount > 0) q->ensureHave();
+    if (q->requireCount <= 0) continue;
+    try {
+      q->ensureHave();
+    } catch (...) {
+      if (!firstError) firstError = std::current_exception();
+    }
   }
+  if (firstError) std::rethrow_exception(firstError);
 }
 
 void BaseGeometryInterface::purgeQuantities() {

@@ -6,6 +6,13 @@
 // on demand; ensureHave() computes a dependency without counting it; unrequire() below zero
 // throws std::logic_error. All cache operations of one geometry share one recursive mutex, so
 // several threads may require quantities and read computed ones concurrently.
+//
+// Failure: a compute function that throws leaves its node as it was — not computed, its require
+// count unchanged (require() counts only a successful compute), its buffer the one it held
+// before (restored, see DependentQuantityD) — and the exception propagates. Dependencies that it
+// computed with ensureHave() on the way stay computed; their counts were never raised. The
+// geometry's refreshQuantities() recomputes every required quantity even when one of them
+// throws, then rethrows the first exception (in declaration order).
 
 #include <Eigen/SparseCore>
 
@@ -15,6 +22,7 @@
 #include <mutex>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace geometrycentral {
@@ -33,21 +41,22 @@ public:
   DependentQuantity(const DependentQuantity&) = delete;
   DependentQuantity& operator=(const DependentQuantity&) = delete;
 
-  // Computes the quantity if it is not computed, without counting a user.
+  // Computes the quantity if it is not computed, without counting a user. If the compute
+  // function throws, the node stays not computed and the exception propagates.
   void ensureHave() {
     if (computed) return; // fast path for readers of an already-computed quantity
     std::lock_guard<std::recursive_mutex> lock(*cacheMutex);
     if (!computed) {
-      evaluateFunc();
+      evaluate();
       computed = true;
     }
   }
+  // Computes on demand and counts a user; a compute that throws counts nothing. The lock is held
+  // from the compute to the count, so a concurrent purge cannot free the buffer in between.
   void require() {
-    {
-      std::lock_guard<std::recursive_mutex> lock(*cacheMutex);
-      requireCount++;
-    }
+    std::lock_guard<std::recursive_mutex> lock(*cacheMutex);
     ensureHave();
+    requireCount++;
   }
   void unrequire() {
     std::lock_guard<std::recursive_mutex> lock(*cacheMutex);
@@ -64,6 +73,8 @@ public:
 
   std::function<void()> evaluateFunc;
   std::function<void()> clearFunc;
+  // Runs the compute function; DependentQuantityD restores the buffer when it throws.
+  virtual void evaluate() { evaluateFunc(); }
   std::recursive_mutex* cacheMutex;
   std::atomic<bool> computed{false};
   int requireCount = 0;
@@ -85,7 +96,25 @@ void clearQuantityBuffer(std::shared_ptr<T>& pointer) {
   pointer.reset();
 }
 
+// Exchanges two buffers without copying their contents (Eigen 3.4 sparse matrices have no move,
+// so they swap their storage).
+template <typename D>
+void swapQuantityBuffers(D& a, D& b) {
+  std::swap(a, b);
+}
+template <typename T>
+void swapQuantityBuffers(Eigen::SparseMatrix<T>& a, Eigen::SparseMatrix<T>& b) {
+  a.swap(b);
+}
+
 // A node that owns the clearing of one buffer of type D.
+//
+// evaluate() swaps the old buffer aside (a few pointers, not a copy) while the compute function
+// runs and swaps it back if that throws, so a failed compute leaves the buffer exactly as it
+// was. On success the old buffer is freed when the compute returns; a recompute (after
+// refreshQuantities()) therefore assembles into fresh storage rather than the old one. An input
+// quantity (not clearable: the positions or lengths, whose compute function is a no-op that keeps
+// the buffer) is left in place.
 template <typename D>
 class DependentQuantityD : public DependentQuantity {
 public:
@@ -94,6 +123,21 @@ public:
       : DependentQuantity(std::move(evaluate), [buffer]() { clearQuantityBuffer(*buffer); }, registry, mutex),
         dataBuffer(buffer) {}
   D* dataBuffer;
+
+  void evaluate() override {
+    if (!clearable) {
+      evaluateFunc();
+      return;
+    }
+    D previous{};
+    swapQuantityBuffers(previous, *dataBuffer);
+    try {
+      evaluateFunc();
+    } catch (...) {
+      swapQuantityBuffers(previous, *dataBuffer);
+      throw;
+    }
+  }
 };
 
 } // namespace geometrycentral
