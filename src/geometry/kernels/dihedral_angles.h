@@ -1,6 +1,7 @@
 #pragma once
 // Edge dihedral angles from face normals and positions (any polygon).
 
+#include "geometry/kernels/scale_safe.h"
 #include "mesh/mesh_view.h"
 #include "geometrycentral/utilities/vector3.h"
 #include "utilities/vector_math.h"
@@ -23,7 +24,7 @@ inline size_t dihedralPartnerHalfedge(const MeshView& m, size_t e) {
 // β = atan2(t·(N1 × N2), N1·N2) with t = unit(pTip − pTail) of e.halfedge(), N1 its face's
 // normal, N2 the other face's: the signed turning angle, positive on convex edges (0 on flat
 // ones, ±π on folded ones). Defined as 0 when it cannot be measured: a degenerate face (no
-// normal) or a zero-length edge.
+// normal) or a zero-length edge. t is scale-safe (edges of any length, scale_safe.h).
 // The arguments are computed apart so that kernels can take the atan2 of a whole block at once
 // (vector_math.h); an angle defined as 0 gets atan2(0, 1) = 0.
 struct DihedralAngleTerms {
@@ -32,8 +33,9 @@ struct DihedralAngleTerms {
 inline DihedralAngleTerms dihedralAngleTermsBetween(const Vector3& n1, const Vector3& n2, const Vector3& pTail,
                                                     const Vector3& pTip) {
   const Vector3 d = pTip - pTail;
-  if (!n1.isFinite() || !n2.isFinite() || !(d.norm2() > 0.)) return {0., 1.};
-  const Vector3 t = unit(d);
+  const double d2 = d.norm2(); // 0 also for a nonzero edge below ~1e-154: then d is measured rescaled
+  if (!n1.isFinite() || !n2.isFinite() || !(d2 > 0. || (d2 == 0. && maxAbsComponent(d) > 0.))) return {0., 1.};
+  const Vector3 t = unitScaleSafe(d);
   return {dot(t, cross(n1, n2)), dot(n1, n2)};
 }
 inline double dihedralAngleBetween(const Vector3& n1, const Vector3& n2, const Vector3& pTail, const Vector3& pTip) {

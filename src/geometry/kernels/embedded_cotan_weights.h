@@ -2,6 +2,7 @@
 // Cotan weights from vertex positions (triangles only; callers check with requireTriangular).
 // Shared with VertexPositionGeometry's immediate methods.
 
+#include "geometry/kernels/embedded_lengths_areas_angles.h"
 #include "mesh/mesh_view.h"
 #include "geometrycentral/utilities/vector3.h"
 
@@ -9,11 +10,12 @@ namespace geometrycentral {
 namespace surface {
 
 // Interior halfedge h = (i -> j) of triangle (i, j, k): w_h = ½ cot θ_k with
-// cot θ_k = (p_i − p_k)·(p_j − p_k) / |(p_i − p_k) × (p_j − p_k)|. Zero area gives ±inf (NaN when
-// also degenerate in length), as the formula says.
+// cot θ_k = (p_i − p_k)·(p_j − p_k) / |(p_i − p_k) × (p_j − p_k)|, the corner angle's terms
+// (scale-safe, see cornerAngleTermsBetween). Zero area gives ±inf (NaN when also degenerate in
+// length), as the formula says.
 inline double halfCotanOpposite(const Vector3& pi, const Vector3& pj, const Vector3& pk) {
-  const Vector3 u = pi - pk, v = pj - pk;
-  return 0.5 * dot(u, v) / norm(cross(u, v));
+  const CornerAngleTerms t = cornerAngleTermsBetween(pj, pk, pi); // u = pi − pk, v = pj − pk
+  return 0.5 * t.cosine / t.sine;
 }
 inline double halfedgeCotanWeightAt(const MeshView& m, const Vector3* p, size_t h) {
   return halfCotanOpposite(p[m.tail(h)], p[m.tip(h)], p[m.tip(m.heNext[h])]);

@@ -2,8 +2,29 @@
 #include "mesh/triangle_gather.h"
 #include "utilities/parallel_for.h"
 
+#include <algorithm>
+
 namespace geometrycentral {
 namespace surface {
+
+double faceAreaRescaled(const MeshView& m, const Vector3* p, size_t f) {
+  const size_t h0 = m.fHalfedge[f];
+  const Vector3& p0 = p[m.tail(h0)];
+  double largest = 0.;
+  for (size_t h = m.heNext[h0]; h != h0; h = m.heNext[h]) largest = std::max(largest, maxAbsComponent(p[m.tail(h)] - p0));
+  const int k = rescaleExponent(largest);
+  Vector3 doubleVectorArea = Vector3::zero();
+  for (size_t h = m.heNext[h0]; m.heNext[h] != h0; h = m.heNext[h]) {
+    doubleVectorArea += cross(ldexp(p[m.tail(h)] - p0, -k), ldexp(p[m.tip(h)] - p0, -k));
+  }
+  return std::ldexp(0.5 * normScaleSafe(doubleVectorArea), 2 * k);
+}
+
+CornerAngleTerms cornerAngleTermsRescaled(const Vector3& u, const Vector3& v) {
+  const Vector3 a = ldexp(u, -rescaleExponent(maxAbsComponent(u)));
+  const Vector3 b = ldexp(v, -rescaleExponent(maxAbsComponent(v)));
+  return {normScaleSafe(cross(a, b)), dot(a, b)};
+}
 
 void edgeLengthsFromPositions(const MeshView& m, const Vector3* positions, double* edgeLengths) {
   MESHQ_PARALLEL_FOR(m.nEdges)

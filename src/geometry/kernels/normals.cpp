@@ -7,6 +7,27 @@
 namespace geometrycentral {
 namespace surface {
 
+Vector3 faceNormalRescaled(const MeshView& m, const Vector3* p, size_t f) {
+  const size_t h0 = m.fHalfedge[f];
+  const bool triangle = m.allTriangles || m.heNext[m.heNext[m.heNext[h0]]] == h0;
+  double largest = 0.; // over the sides p_{i+1} − p_i; the diagonals p_{i+2} − p_i are at most twice that
+  size_t h = h0;
+  do {
+    largest = std::max(largest, maxAbsComponent(p[m.tip(h)] - p[m.tail(h)]));
+    h = m.heNext[h];
+  } while (h != h0);
+  const int k = rescaleExponent(largest);
+  Vector3 sum = Vector3::zero();
+  h = h0;
+  do {
+    const size_t hNext = m.heNext[h];
+    const Vector3& pi = p[m.tail(h)];
+    sum += cross(ldexp(p[m.tail(hNext)] - pi, -k), ldexp(p[m.tip(hNext)] - pi, -k));
+    h = hNext;
+  } while (!triangle && h != h0);
+  return unitScaleSafe(sum);
+}
+
 void faceNormalsFromPositions(const MeshView& m, const Vector3* positions, Vector3* faceNormals) {
   MESHQ_PARALLEL_FOR(m.nFaces)
   for (size_t f = 0; f < m.nFaces; f++) faceNormals[f] = faceNormalAt(m, positions, f);

@@ -1,4 +1,5 @@
 #include "geometry/kernels/tangent_bases.h"
+#include "geometry/kernels/scale_safe.h"
 #include "utilities/parallel_for.h"
 
 namespace geometrycentral {
@@ -10,7 +11,7 @@ void faceTangentBasesFromPositions(const MeshView& m, const Vector3* positions, 
   for (size_t f = 0; f < m.nFaces; f++) {
     const size_t h = m.fHalfedge[f];
     const Vector3& n = faceNormals[f];
-    const Vector3 basisX = unit((positions[m.tip(h)] - positions[m.tail(h)]).removeComponent(n));
+    const Vector3 basisX = unitScaleSafe((positions[m.tip(h)] - positions[m.tail(h)]).removeComponent(n));
     bases[f] = {{basisX, cross(n, basisX)}};
   }
 }
@@ -57,7 +58,7 @@ void vertexTangentBasesFromVertexVectors(const MeshView& m, const Vector3* posit
   }
   MESHQ_PARALLEL_FOR(m.nVertices)
   for (size_t v = 0; v < m.nVertices; v++) {
-    const Vector3 basisX = unit(bases[v][0]);
+    const Vector3 basisX = unitScaleSafe(bases[v][0]);
     bases[v] = {{basisX, cross(vertexNormals[v], basisX)}};
   }
 }
