@@ -27,7 +27,7 @@ SimplePolygonMesh loadSoup(const std::string& filename, std::string type) {
 // without the per-face lists.
 io::FlatSoup loadFlatSoup(const io::FileBuffer& buffer, const std::string& type, const std::string& source) {
   io::FlatSoup soup;
-  io::readMesh(buffer.begin(), buffer.size, type, source, soup);
+  io::parseFileBuffer(buffer, type, source, soup);
   io::stripUnusedVertices(soup);
   if (type == "stl") io::mergeIdenticalVertices(soup);
   return soup;
@@ -39,12 +39,12 @@ io::FlatSoup loadFlatSoup(const std::string& filename, std::string type) {
   } else {
     io::checkMeshType(type, filename);
   }
-  return loadFlatSoup(io::readWholeFile(filename), type, filename);
+  return loadFlatSoup(io::readWholeFile(filename, type), type, filename);
 }
 
 io::FlatSoup loadFlatSoup(std::istream& in, const std::string& type) {
   io::checkMeshType(type, "<stream>");
-  return loadFlatSoup(io::readWholeStream(in), type, "<stream>");
+  return loadFlatSoup(io::readWholeStream(in, type), type, "<stream>");
 }
 
 // Runs a mesh construction, prefixing any error with the file it came from.

@@ -16,6 +16,9 @@
 // far (-1 = the latest). The same rules apply to vt and vn indices.
 // UVs: paramCoordinates is filled only if some face corner has a vt index; corners without one
 // get (0, 0).
+// A leading UTF-8 byte-order mark is skipped. A record line that ends with '\' (before "\n" or
+// "\r\n") continues on the next line, as in the OBJ specification; the backslash reads as a blank
+// and errors still name physical lines. Comment lines are not continued.
 
 #include "io/flat_soup.h"
 #include "io/mesh_formats.h"
@@ -66,18 +69,30 @@ struct Counts {
   size_t newlines = 0, v = 0, vt = 0, vn = 0, f = 0;
 };
 
-// Whether the keyword at p (which ends at a blank, a newline or `end`) is exactly `word`.
+// Whether the keyword at p (which ends at a blank, a newline, a line continuation or `end`, as
+// TextScanner::token() has it) is exactly `word`.
 inline bool keywordIs(const char* p, const char* end, const char* word, size_t length) {
   return size_t(end - p) >= length && std::memcmp(p, word, length) == 0 &&
-         (size_t(end - p) == length || isSpace(p[length]));
+         (size_t(end - p) == length || isSpace(p[length]) || skipContinuation(p + length, end) != p + length);
 }
 
 // Counts lines and v / vt / vn / f records. A record's keyword is what classify() sees: the
-// characters after leading blanks up to the next blank or newline.
+// characters after leading blanks (and line continuations) up to the next blank or newline. A
+// record's logical line ends at the first '\n' not preceded by a continuation backslash; a comment
+// line ('#' first) ends at its first '\n' (comments are not continued, so that a comment ending in
+// a Windows path does not swallow the next record). ChunkParser::run() follows the same rules.
 Counts countChunk(const char* p, const char* end) {
   Counts c;
+  const char* const begin = p;
   while (p != end) {
-    while (p != end && isBlank(*p)) p++;
+    while (true) {
+      while (p != end && isBlank(*p)) p++;
+      const char* next = skipContinuation(p, end);
+      if (next == p) break;
+      c.newlines++;
+      p = next;
+    }
+    bool followContinuations = true;
     if (p != end) {
       if (*p == 'v') {
         if (keywordIs(p, end, "v", 1)) {
@@ -89,26 +104,42 @@ Counts countChunk(const char* p, const char* end) {
         }
       } else if (keywordIs(p, end, "f", 1)) {
         c.f++;
+      } else if (*p == '#' || *p == '\n') {
+        followContinuations = false;
       }
     }
-    const void* nl = std::memchr(p, '\n', size_t(end - p));
+    const char* nl;
+    while (true) {
+      nl = static_cast<const char*>(std::memchr(p, '\n', size_t(end - p)));
+      if (nl == nullptr) break;
+      c.newlines++;
+      p = nl + 1;
+      if (!followContinuations || !continuesAfter(begin, nl)) break;
+    }
     if (nl == nullptr) break;
-    c.newlines++;
-    p = static_cast<const char*>(nl) + 1;
   }
   return c;
 }
 
 // Chunk boundaries: starts of lines near equal fractions of the buffer; chunk i is
-// [starts[i], starts[i+1]).
+// [starts[i], starts[i+1]). A boundary follows a '\n' without a continuation backslash before it,
+// so it starts a logical line whatever the line before it was.
 std::vector<const char*> splitAtLines(const char* begin, const char* end, size_t nChunks) {
   std::vector<const char*> starts(nChunks + 1, end);
   starts[0] = begin;
   size_t size = size_t(end - begin);
   for (size_t i = 1; i < nChunks; i++) {
-    const char* guess = std::max(begin + size / nChunks * i, starts[i - 1]);
-    const void* nl = std::memchr(guess, '\n', size_t(end - guess));
-    starts[i] = nl ? static_cast<const char*>(nl) + 1 : end;
+    const char* p = std::max(begin + size / nChunks * i, starts[i - 1]);
+    while (true) {
+      const char* nl = static_cast<const char*>(std::memchr(p, '\n', size_t(end - p)));
+      if (nl == nullptr) {
+        p = end;
+        break;
+      }
+      p = nl + 1;
+      if (!continuesAfter(begin, nl)) break;
+    }
+    starts[i] = p;
   }
   return starts;
 }
@@ -143,15 +174,17 @@ struct ChunkOutput {
 class ChunkParser {
 public:
   // Writes positions and, in faceStart[f + 1], the degree of face f.
-  ChunkParser(TextScanner& scanner, const ChunkBase& base, const Totals& totals, FlatSoup& soup,
+  ChunkParser(TextScanner& scanner, const ChunkBase& base, const Counts& counted, const Totals& totals, FlatSoup& soup,
               std::vector<Vector2>& uvs, ChunkOutput& output)
       : sc_(scanner), totals_(totals), soup_(soup), uvs_(uvs), out_(output), nV_(base.v), nVT_(base.vt),
-        nVN_(base.vn), nF_(base.f) {}
+        nVN_(base.vn), nF_(base.f), endV_(base.v + counted.v), endVT_(base.vt + counted.vt), endF_(base.f + counted.f) {}
 
+  // Blank and comment lines end at their '\n'; a record's line may be continued (countChunk()).
   void run() {
     while (true) {
-      if (!sc_.atLineEnd(true)) parseRecord();
-      if (!sc_.nextLine()) break;
+      const bool record = !sc_.atLineEnd(true);
+      if (record) parseRecord();
+      if (!sc_.nextLine(record)) break;
     }
   }
 
@@ -159,13 +192,28 @@ private:
   void parseRecord() {
     std::string_view keyword = sc_.token();
     switch (classify(keyword)) {
-    case ObjRecord::Vertex: parseVertex(); break;
-    case ObjRecord::TexCoord: parseTexCoord(); break;
+    case ObjRecord::Vertex:
+      checkSlot(nV_, endV_);
+      parseVertex();
+      break;
+    case ObjRecord::TexCoord:
+      checkSlot(nVT_, endVT_);
+      parseTexCoord();
+      break;
     case ObjRecord::Normal: parseNormal(); break;
-    case ObjRecord::Face: parseFace(); break;
+    case ObjRecord::Face:
+      checkSlot(nF_, endF_);
+      parseFace();
+      break;
     case ObjRecord::Ignored: break;
     case ObjRecord::Unknown: sc_.fail("unknown OBJ record " + quoteToken(keyword));
     }
+  }
+
+  // The two passes share their line rules, so a chunk never parses more records than it counted;
+  // this check keeps a slip in those rules from writing into another chunk's slots.
+  void checkSlot(size_t next, size_t end) const {
+    if (next >= end) sc_.fail("internal error: the OBJ record counts of the two passes disagree");
   }
 
   // v x y z [w | r g b [a]]: extra numeric columns are allowed and ignored.
@@ -211,7 +259,7 @@ private:
       anyUV = anyUV || fields[1] != INVALID_IND;
     }
     const size_t degree = out_.corners.size() - first;
-    if (degree < 3) sc_.fail("face with " + std::to_string(degree) + " vertices (at least 3 are needed)");
+    if (degree < 3) sc_.fail("face with " + countOf(degree, "vertex", "vertices") + " (at least 3 are needed)");
     soup_.faceStart[nF_ + 1] = degree;
     if (anyUV) {
       out_.uvFaces.push_back(nF_);
@@ -223,6 +271,7 @@ private:
   // Splits "i[/[t][/[n]]]" and resolves each present field to a 0-based index.
   void splitFaceToken(std::string_view tok, size_t fields[3]) {
     static const char* const names[3] = {"vertex", "texture coordinate", "normal"};
+    static const char* const plurals[3] = {"vertices", "texture coordinates", "normals"};
     const size_t readSoFar[3] = {nV_, nVT_, nVN_};
     const size_t totals[3] = {totals_.v, totals_.vt, totals_.vn};
     size_t field = 0;
@@ -233,7 +282,7 @@ private:
       while (fieldEnd != end && *fieldEnd != '/') fieldEnd++;
       const bool slash = fieldEnd != end;
       if (fieldEnd != p) {
-        fields[field] = resolveIndex(p, fieldEnd, readSoFar[field], totals[field], names[field], tok);
+        fields[field] = resolveIndex(p, fieldEnd, readSoFar[field], totals[field], names[field], plurals[field], tok);
       } else if (field == 0) {
         sc_.fail("face corner " + quoteToken(tok) + " has no vertex index");
       }
@@ -244,7 +293,7 @@ private:
   }
 
   size_t resolveIndex(const char* first, const char* last, size_t readSoFar, size_t total, const char* kind,
-                      std::string_view tok) {
+                      const char* kinds, std::string_view tok) {
     long long idx;
     if (!parseInteger(first, last, idx)) {
       sc_.fail(std::string("invalid ") + kind + " index " + quoteToken(std::string_view(first, size_t(last - first))) +
@@ -253,14 +302,14 @@ private:
     if (idx > 0) {
       if (static_cast<unsigned long long>(idx) > total) {
         sc_.fail(std::string(kind) + " index " + std::to_string(idx) + " is out of range (the file has " +
-                 std::to_string(total) + " " + kind + (total == 1 ? "" : "s") + ")");
+                 countOf(total, kind, kinds) + ")");
       }
       return size_t(idx - 1);
     }
     if (idx == 0) sc_.fail(std::string(kind) + " index 0 is invalid (OBJ indices start at 1)");
     if (idx < -static_cast<long long>(readSoFar)) {
       sc_.fail(std::string("relative ") + kind + " index " + std::to_string(idx) + " reaches before the first " +
-               kind + " (only " + std::to_string(readSoFar) + " read so far)");
+               kind + " (only " + countOf(readSoFar, kind, kinds) + " read so far)");
     }
     return size_t(static_cast<long long>(readSoFar) + idx);
   }
@@ -271,6 +320,7 @@ private:
   std::vector<Vector2>& uvs_;
   ChunkOutput& out_;
   size_t nV_, nVT_, nVN_, nF_;
+  const size_t endV_, endVT_, endF_;
   std::vector<size_t> cornerUVs_;
 };
 
@@ -306,9 +356,14 @@ void assembleUVs(const std::vector<ChunkOutput>& chunks, const std::vector<Vecto
 
 } // namespace
 
+bool isObjKeyword(std::string_view keyword) { return classify(keyword) != ObjRecord::Unknown; }
+
 void readObj(const char* data, size_t size, const std::string& source, FlatSoup& out) {
   out.clear();
   if (size == 0) throwFileError(source, "file is empty");
+  const size_t bom = utf8BomLength(data, size); // line 1 still starts after it
+  data += bom;
+  size -= bom;
 
   const size_t nChunks = chooseChunkCount(size);
   const std::vector<const char*> starts = splitAtLines(data, data + size, nChunks);
@@ -339,8 +394,8 @@ void readObj(const char* data, size_t size, const std::string& source, FlatSoup&
 #pragma omp parallel for schedule(dynamic, 1) if (nChunks > 1)
   for (long long c = 0; c < static_cast<long long>(nChunks); c++) {
     try {
-      TextScanner scanner(starts[c], starts[c + 1], source, bases[c].line);
-      ChunkParser(scanner, bases[c], totals, out, uvs, chunks[c]).run();
+      TextScanner scanner(starts[c], starts[c + 1], source, bases[c].line, LineContinuation::Backslash);
+      ChunkParser(scanner, bases[c], counts[c], totals, out, uvs, chunks[c]).run();
     } catch (...) {
       errors[c] = std::current_exception();
     }

@@ -5,7 +5,8 @@
 // face lines "d i_1 ... i_d [colour...]" with 0-based indices. Extra numeric columns (colours,
 // normals, texture coordinates) are ignored; '#' starts a comment anywhere; blank lines are
 // skipped. Each vertex and face is one line. 4OFF / nOFF (other dimensions) and binary OFF are
-// rejected, as is anything but blanks and comments after the last face.
+// rejected, as is anything but blanks and comments after the last face. A leading UTF-8
+// byte-order mark is skipped.
 
 #include "io/flat_soup.h"
 #include "io/mesh_formats.h"
@@ -76,7 +77,7 @@ void readHeader(TextScanner& sc) {
 void readOff(const char* data, size_t size, const std::string& source, FlatSoup& out) {
   out.clear();
   if (size == 0) throwFileError(source, "file is empty");
-  TextScanner sc(data, data + size, source);
+  TextScanner sc(data + utf8BomLength(data, size), data + size, source); // a leading UTF-8 BOM is skipped
   readHeader(sc);
   size_t nV, nF;
   readCounts(sc, nV, nF);
@@ -89,7 +90,7 @@ void readOff(const char* data, size_t size, const std::string& source, FlatSoup&
   out.faceStart.reserve(std::min(nF, left / 8) + 1);
   for (size_t i = 0; i < nV; i++) {
     if (!nextDataLine(sc)) {
-      sc.fail("unexpected end of file: " + std::to_string(i) + " of " + std::to_string(nV) + " vertices read");
+      sc.fail("unexpected end of file: " + std::to_string(i) + " of " + countOf(nV, "vertex", "vertices") + " read");
     }
     Vector3 p;
     p.x = sc.lineDouble("x coordinate");
@@ -102,18 +103,18 @@ void readOff(const char* data, size_t size, const std::string& source, FlatSoup&
 
   for (size_t i = 0; i < nF; i++) {
     if (!nextDataLine(sc)) {
-      sc.fail("unexpected end of file: " + std::to_string(i) + " of " + std::to_string(nF) + " faces read");
+      sc.fail("unexpected end of file: " + std::to_string(i) + " of " + countOf(nF, "face", "faces") + " read");
     }
     size_t degree = sc.lineInteger<size_t>("face vertex count");
-    if (degree < 3) sc.fail("face with " + std::to_string(degree) + " vertices (at least 3 are needed)");
+    if (degree < 3) sc.fail("face with " + countOf(degree, "vertex", "vertices") + " (at least 3 are needed)");
     if (degree > size_t(sc.end() - sc.position()) / 2) {
       sc.fail("face vertex count " + std::to_string(degree) + " exceeds the rest of the file");
     }
     for (size_t j = 0; j < degree; j++) {
       size_t v = sc.lineInteger<size_t>("vertex index");
       if (v >= nV) {
-        sc.fail("vertex index " + std::to_string(v) + " is out of range (the file has " + std::to_string(nV) +
-                " vertices; OFF indices start at 0)");
+        sc.fail("vertex index " + std::to_string(v) + " is out of range (the file has " +
+                countOf(nV, "vertex", "vertices") + "; OFF indices start at 0)");
       }
       out.corners.push_back(uint32_t(v));
     }

@@ -198,6 +198,11 @@ PlyHeader parseHeader(const char* data, size_t size, const std::string& source) 
 }
 
 // ---------------------------------------------------------------- body readers
+
+std::string recordContext(const PlyElement& e, size_t record) {
+  return "element '" + e.name + "' record " + std::to_string(record) + " of " + std::to_string(e.count);
+}
+
 // Both readers expose the same interface to BodyParser: remaining bytes, location() (byte offset or
 // line of the next value, for messages), fail(), readReal / readInteger / skipItems, the least
 // bytes a record can take (minRecordBytes, plus slackBytes at the very end) and checkFullyRead().
@@ -211,6 +216,9 @@ public:
 
   size_t remaining() const { return size_t(end_ - p_); }
   size_t offset() const { return size_t(p_ - data_); }
+  // Records have no delimiters in binary.
+  void beginRecord(const PlyElement&, size_t) {}
+  void endRecord() {}
   [[noreturn]] void fail(const std::string& what, size_t offset) const { throwOffsetError(source_, offset, what); }
   [[noreturn]] void fail(const std::string& what) const { fail(what, offset()); }
   size_t location() const { return offset(); }
@@ -257,7 +265,7 @@ public:
   bool canHoldItems(PlyType t, size_t n) const { return n <= remaining() / typeSize(t); }
 
   void checkFullyRead() const {
-    if (p_ != end_) fail(std::to_string(remaining()) + " unexpected bytes after the last element");
+    if (p_ != end_) fail(countOf(remaining(), "unexpected byte", "unexpected bytes") + " after the last element");
   }
 
 private:
@@ -297,15 +305,30 @@ public:
     return sc_.line();
   }
 
-  double readReal(PlyType t) {
+  // Each record is one line: beginRecord() moves to the record's first value (past blank lines),
+  // every further value must be on the same line, and nothing but blanks may follow the last one.
+  void beginRecord(const PlyElement& e, size_t record) {
+    element_ = &e;
+    record_ = record;
     if (!sc_.skipWhitespace()) truncated();
+  }
+  void endRecord() {
+    if (!sc_.atLineEnd(false)) {
+      sc_.fail(recordContext(*element_, record_) + ": unexpected " + quoteToken(sc_.token()) +
+               " after the record's last value (" + countOf(element_->properties.size(), "property", "properties") +
+               " declared; each record is one line)");
+    }
+  }
+
+  double readReal(PlyType t) {
+    nextValue();
     if (isIntegerType(t)) return double(sc_.integer<long long>("integer property value"));
     double value = sc_.finiteDouble("property value");
     // A float32 property holds float32 values, as in a binary file.
     return t == PlyType::Float32 ? double(float(value)) : value;
   }
   long long readInteger(PlyType) {
-    if (!sc_.skipWhitespace()) truncated();
+    nextValue();
     return sc_.integer<long long>("integer value");
   }
   void skipItems(PlyType t, size_t n) {
@@ -324,8 +347,19 @@ public:
   }
 
 private:
+  // To the next value of the current record, which must be on the record's line.
+  void nextValue() {
+    sc_.skipBlanks();
+    if (sc_.atEnd()) truncated();
+    if (*sc_.position() == '\n') {
+      sc_.fail(recordContext(*element_, record_) +
+               ": the line ends before the record's last value (each record is one line)");
+    }
+  }
   [[noreturn]] void truncated() const { sc_.fail("unexpected end of file (truncated PLY body)"); }
   TextScanner sc_;
+  const PlyElement* element_ = nullptr;
+  size_t record_ = 0;
 };
 
 // ---------------------------------------------------------------- element walker
@@ -337,9 +371,6 @@ size_t findProperty(const PlyElement& e, const char* name) {
   return INVALID_IND;
 }
 
-std::string recordContext(const PlyElement& e, size_t record) {
-  return "element '" + e.name + "' record " + std::to_string(record) + " of " + std::to_string(e.count);
-}
 
 template <typename Reader>
 class BodyParser {
@@ -382,16 +413,19 @@ private:
       if (minBytes == 0) continue;
       if (e.count > (available - needed) / minBytes) {
         throwLineError(source_, e.headerLine,
-                       "element '" + e.name + "' declares " + std::to_string(e.count) + " records, which need at least " +
-                           std::to_string(minBytes) + " bytes each, but the body has only " +
-                           std::to_string(r_.remaining()) + " bytes (truncated file or bad count)");
+                       "element '" + e.name + "' declares " + countOf(e.count, "record", "records") +
+                           ", which need at least " + countOf(minBytes, "byte", "bytes") +
+                           " each, but the body has only " + countOf(r_.remaining(), "byte", "bytes") +
+                           " (truncated file or bad count)");
       }
       needed += size_t(e.count) * minBytes;
     }
   }
 
   // Reads one record; scalars go to `values` (one slot per property), the chosen list to `list`.
-  void readRecord(const PlyElement& e, size_t indexList, std::vector<double>& values, std::vector<long long>& list) {
+  void readRecord(const PlyElement& e, size_t record, size_t indexList, std::vector<double>& values,
+                  std::vector<long long>& list) {
+    r_.beginRecord(e, record);
     for (size_t k = 0; k < e.properties.size(); k++) {
       const PlyProperty& p = e.properties[k];
       if (!p.isList) {
@@ -410,6 +444,7 @@ private:
         r_.skipItems(p.type, size_t(n));
       }
     }
+    r_.endRecord();
   }
 
   // Property sinks for extra scalar properties (all but `except`) when the caller asked for them.
@@ -443,7 +478,7 @@ private:
     std::vector<long long> unused;
     for (size_t i = 0; i < e.count; i++) {
       size_t where = r_.location();
-      readRecord(e, INVALID_IND, values, unused);
+      readRecord(e, i, INVALID_IND, values, unused);
       Vector3 p{values[kx], values[ky], values[kz]};
       if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
         r_.fail(recordContext(e, i) + ": non-finite vertex coordinate (NaN and infinite values are rejected)", where);
@@ -478,7 +513,7 @@ private:
   uint32_t checkedIndex(long long idx, const PlyElement& e, size_t record, size_t where) {
     if (idx < 0 || static_cast<unsigned long long>(idx) >= nV_) {
       r_.fail(recordContext(e, record) + ": vertex index " + std::to_string(idx) + " is out of range (the file has " +
-                  std::to_string(nV_) + " vertices)",
+                  countOf(nV_, "vertex", "vertices") + ")",
               where);
     }
     return uint32_t(idx);
@@ -495,10 +530,10 @@ private:
     std::vector<long long> list;
     for (size_t i = 0; i < e.count; i++) {
       size_t where = r_.location();
-      readRecord(e, kList, values, list);
+      readRecord(e, i, kList, values, list);
       if (list.size() < 3) {
-        r_.fail(recordContext(e, i) + ": face with " + std::to_string(list.size()) +
-                    " vertices (at least 3 are needed)",
+        r_.fail(recordContext(e, i) + ": face with " + countOf(list.size(), "vertex", "vertices") +
+                    " (at least 3 are needed)",
                 where);
       }
       for (long long idx : list) soup_.corners.push_back(checkedIndex(idx, e, i, where));
@@ -515,7 +550,7 @@ private:
     std::vector<long long> list;
     for (size_t i = 0; i < e.count; i++) {
       size_t where = r_.location();
-      readRecord(e, kList, values, list);
+      readRecord(e, i, kList, values, list);
       size_t runStart = 0;
       for (size_t j = 0; j < list.size(); j++) {
         if (list[j] == -1) {
@@ -538,7 +573,7 @@ private:
     if (e.properties.empty()) return;
     std::vector<double> values(e.properties.size());
     std::vector<long long> unused;
-    for (size_t i = 0; i < e.count; i++) readRecord(e, INVALID_IND, values, unused);
+    for (size_t i = 0; i < e.count; i++) readRecord(e, i, INVALID_IND, values, unused);
   }
 
   Reader& r_;
@@ -576,8 +611,8 @@ void checkPropertyList(const PropertyList& props, size_t count, const char* elem
                                       quoteToken(name));
     if (props[i].second.size() != count) {
       throw std::runtime_error(std::string("writePly: ") + element + " property " + quoteToken(name) + " has " +
-                               std::to_string(props[i].second.size()) + " values for " + std::to_string(count) + " " +
-                               element + "s");
+                               countOf(props[i].second.size(), "value", "values") + " for " +
+                               countOf(count, element, std::string(element) == "vertex" ? "vertices" : "faces"));
     }
   }
 }
@@ -600,6 +635,64 @@ void putValue(OutputBuffer& out, bool binary, double value, bool first) {
 }
 
 } // namespace
+
+namespace {
+
+// The largest count a list count field of type t can hold.
+unsigned long long maxListCount(PlyType t) {
+  switch (t) {
+  case PlyType::Int8: return 127;
+  case PlyType::UInt8: return 255;
+  case PlyType::Int16: return 32767;
+  case PlyType::UInt16: return 65535;
+  case PlyType::Int32: return 2147483647ull;
+  default: return 4294967295ull;
+  }
+}
+
+// a * b + c, saturating at SIZE_MAX.
+size_t saturatingMulAdd(unsigned long long a, unsigned long long b, size_t c) {
+  if (b != 0 && a > (std::numeric_limits<size_t>::max() - c) / b) return std::numeric_limits<size_t>::max();
+  return size_t(a * b) + c;
+}
+
+} // namespace
+
+PlyHeaderState plyHeaderState(const char* data, size_t size, PlyBodyLimits& limits) {
+  // The header is complete once a line that starts with end_header has ended.
+  const char* p = data;
+  const char* end = data + size;
+  const char* headerEnd = nullptr;
+  while (p != end) {
+    const char* nl = static_cast<const char*>(std::memchr(p, '\n', size_t(end - p)));
+    if (nl == nullptr) break;
+    if (size_t(nl - p) >= 10 && std::memcmp(p, "end_header", 10) == 0) {
+      headerEnd = nl + 1;
+      break;
+    }
+    p = nl + 1;
+  }
+  if (headerEnd == nullptr) return PlyHeaderState::Incomplete;
+  PlyHeader header;
+  try {
+    header = parseHeader(data, size_t(headerEnd - data), "<header>");
+  } catch (const std::runtime_error&) {
+    return PlyHeaderState::Invalid;
+  }
+  limits.bodyOffset = header.bodyOffset;
+  limits.ascii = header.format == PlyFormat::Ascii;
+  limits.maxBodyBytes = 0;
+  for (const PlyElement& e : header.elements) {
+    size_t record = 0;
+    for (const PlyProperty& prop : e.properties) {
+      record = prop.isList ? saturatingMulAdd(maxListCount(prop.countType), typeSize(prop.type),
+                                              saturatingMulAdd(1, typeSize(prop.countType), record))
+                           : saturatingMulAdd(1, typeSize(prop.type), record);
+    }
+    limits.maxBodyBytes = saturatingMulAdd(e.count, record, limits.maxBodyBytes);
+  }
+  return PlyHeaderState::Complete;
+}
 
 void readPly(const char* data, size_t size, const std::string& source, FlatSoup& out, PropertyList* vertexProps,
              PropertyList* faceProps) {

@@ -4,6 +4,7 @@
 
 #include "io/flat_soup.h"
 #include "io/mesh_formats.h"
+#include "io/text_scanner.h"
 
 #include <algorithm>
 #include <deque>
@@ -66,8 +67,9 @@ bool hasRepeatedVertex(const std::vector<size_t>& face) {
 void checkUVShape(const SimplePolygonMesh& mesh, const char* caller) {
   if (mesh.hasParameterization() && mesh.paramCoordinates.size() != mesh.polygons.size()) {
     throw std::runtime_error(std::string(caller) + ": paramCoordinates has " +
-                             std::to_string(mesh.paramCoordinates.size()) + " entries but there are " +
-                             std::to_string(mesh.polygons.size()) + " polygons");
+                             io::countOf(mesh.paramCoordinates.size(), "entry", "entries") + " but there " +
+                             (mesh.polygons.size() == 1 ? "is " : "are ") +
+                             io::countOf(mesh.polygons.size(), "polygon", "polygons"));
   }
 }
 
@@ -279,8 +281,8 @@ void SimplePolygonMesh::clear() {
 
 void SimplePolygonMesh::readMeshFromFile(std::istream& in, std::string type) {
   io::checkMeshType(type, "<stream>");
-  io::FileBuffer buffer = io::readWholeStream(in);
-  io::readMesh(buffer.begin(), buffer.size, type, "<stream>", *this);
+  io::FileBuffer buffer = io::readWholeStream(in, type);
+  io::parseFileBuffer(buffer, type, "<stream>", *this);
 }
 
 void SimplePolygonMesh::readMeshFromFile(std::string filename, std::string type) {
@@ -295,8 +297,8 @@ void SimplePolygonMesh::readMeshFromFile(std::string filename, std::string type,
     io::checkMeshType(type, filename);
   }
   detectedType = type;
-  io::FileBuffer buffer = io::readWholeFile(filename);
-  io::readMesh(buffer.begin(), buffer.size, type, filename, *this);
+  io::FileBuffer buffer = io::readWholeFile(filename, type);
+  io::parseFileBuffer(buffer, type, filename, *this);
 }
 
 void SimplePolygonMesh::writeMesh(std::ostream& out, std::string type) { io::writeMesh(*this, out, type); }

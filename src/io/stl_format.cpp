@@ -3,7 +3,8 @@
 // Detection: a file is binary when it is at least 84 bytes long and its size is exactly
 // 84 + 50 * (the triangle count at byte 80), whatever its header says (many binary files start
 // with "solid"); otherwise it is ASCII if its first word is "solid" (any case, leading whitespace
-// allowed); anything else is an error (there is no fallback from a broken ASCII file to binary).
+// allowed, after an optional UTF-8 byte-order mark); anything else is an error (there is no
+// fallback from a broken ASCII file to binary).
 // Every triangle gets three new vertices (v1, v2, v3), reversed to (v3, v2, v1) when its geometric
 // normal (v2 - v1) x (v3 - v1) has a negative dot product with the stored normal. Callers that want
 // shared vertices merge identical ones (readSurfaceMesh does).
@@ -60,7 +61,7 @@ bool binarySizeMatches(const char* data, size_t size) {
 }
 
 bool startsWithSolid(const char* data, size_t size) {
-  const char* p = data;
+  const char* p = data + utf8BomLength(data, size);
   const char* end = data + size;
   while (p != end && isSpace(*p)) p++;
   return size_t(end - p) >= 5 && equalsIgnoreCase(std::string_view(p, 5), "solid") &&
@@ -147,8 +148,21 @@ void skipRestOfLine(TextScanner& sc) {
   if (!sc.atEnd() && *sc.position() != '\n') sc.nextLine();
 }
 
+// A file that starts with "solid" but is not binary by its size is read as ASCII. When that fails
+// and the file looks binary (a NUL byte in it, and a size of 84 + 50·k bytes), the likely problem
+// is a binary STL whose triangle count (bytes 80..83) is wrong: the ASCII error gets that note.
+std::string binaryLookalike(const char* data, size_t size) {
+  if (size < binaryHeaderBytes || (size - binaryHeaderBytes) % binaryTriangleBytes != 0) return "";
+  if (std::memchr(data, '\0', size) == nullptr) return "";
+  const uint64_t count = readUint32LE(reinterpret_cast<const unsigned char*>(data) + 80);
+  return " (read as ASCII STL because of its leading 'solid'; but it holds NUL bytes and its size, " +
+         countOf(size, "byte", "bytes") + ", is that of a binary STL of " +
+         countOf((size - binaryHeaderBytes) / binaryTriangleBytes, "triangle", "triangles") +
+         ": if it is binary, the triangle count at byte offset 80, " + std::to_string(count) + ", is wrong)";
+}
+
 void readAsciiStl(const char* data, size_t size, const std::string& source, FlatSoup& out) {
-  TextScanner sc(data, data + size, source);
+  TextScanner sc(data + utf8BomLength(data, size), data + size, source);
   while (sc.skipWhitespace()) {
     expectKeyword(sc, "solid");
     skipRestOfLine(sc); // the solid's name
@@ -174,7 +188,13 @@ void readStl(const char* data, size_t size, const std::string& source, FlatSoup&
     if (binarySizeMatches(data, size)) {
       readBinaryStl(data, source, out);
     } else if (startsWithSolid(data, size)) {
-      readAsciiStl(data, size, source, out);
+      try {
+        readAsciiStl(data, size, source, out);
+      } catch (const std::runtime_error& e) {
+        const std::string note = binaryLookalike(data, size);
+        if (note.empty()) throw;
+        throw std::runtime_error(e.what() + note);
+      }
     } else if (size < binaryHeaderBytes) {
       throwFileError(source, "not an STL file: too short for binary STL (" + std::to_string(size) +
                                  " bytes) and not ASCII STL (no 'solid' keyword)");
@@ -182,9 +202,9 @@ void readStl(const char* data, size_t size, const std::string& source, FlatSoup&
       uint64_t count = readUint32LE(reinterpret_cast<const unsigned char*>(data) + 80);
       throwOffsetError(source, 80,
                        "not ASCII STL (no leading 'solid') and not a valid binary STL: the header declares " +
-                           std::to_string(count) + " triangles, which need " +
-                           std::to_string(binaryHeaderBytes + binaryTriangleBytes * count) +
-                           " bytes, but the file has " + std::to_string(size) + " bytes");
+                           countOf(count, "triangle", "triangles") + ", which need " +
+                           countOf(binaryHeaderBytes + binaryTriangleBytes * count, "byte", "bytes") +
+                           ", but the file has " + countOf(size, "byte", "bytes"));
     }
   } catch (...) {
     out.clear();

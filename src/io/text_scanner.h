@@ -9,6 +9,9 @@
 //     are rejected). Values too small for a double underflow to 0 or a subnormal; too large ones
 //     are errors.
 //   - Every failure throws std::runtime_error("<source>, line <n>: <what>").
+//   - Line continuation (OBJ only, when constructed with LineContinuation::Backslash): a '\\'
+//     directly before a line end ("\\\n" or "\\\r\n") joins the next line to this one; it reads
+//     as a blank, and line numbers still count physical lines.
 
 #include <cerrno>
 #include <charconv>
@@ -27,6 +30,35 @@ namespace io {
 
 inline bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
 inline bool isSpace(char c) { return isBlank(c) || c == '\n'; }
+
+// The length of the UTF-8 byte-order mark (EF BB BF) at the start of [data, data + size), 0 if
+// there is none. Text readers skip it: editors and exporters on Windows write it.
+inline size_t utf8BomLength(const char* data, size_t size) {
+  return size >= 3 && static_cast<unsigned char>(data[0]) == 0xEF && static_cast<unsigned char>(data[1]) == 0xBB &&
+                 static_cast<unsigned char>(data[2]) == 0xBF
+             ? 3
+             : 0;
+}
+
+// Whether the physical line that ends with the '\n' at `newline` (not the first byte of the
+// buffer at `begin`) ends with a continuation backslash: "\\\n" or "\\\r\n".
+inline bool continuesAfter(const char* begin, const char* newline) {
+  const char* q = newline;
+  if (q != begin && q[-1] == '\r') q--;
+  return q != begin && q[-1] == '\\';
+}
+// If `p` starts a continuation ('\\' then "\n" or "\r\n"), the position after its '\n'; else p.
+inline const char* skipContinuation(const char* p, const char* end) {
+  if (p == end || *p != '\\') return p;
+  const char* q = p + 1;
+  if (q != end && *q == '\r') q++;
+  return q != end && *q == '\n' ? q + 1 : p;
+}
+
+// "1 vertex", "3 vertices": a count and the noun in the matching number.
+inline std::string countOf(size_t n, const char* singular, const char* plural) {
+  return std::to_string(n) + " " + (n == 1 ? singular : plural);
+}
 
 // A short, printable rendering of a token for error messages: quoted, at most 40 characters,
 // non-printable bytes shown as \xNN.
@@ -88,10 +120,14 @@ bool parseInteger(const char* first, const char* last, Int& value) {
   return true;
 }
 
+enum class LineContinuation { None, Backslash };
+
 class TextScanner {
 public:
-  TextScanner(const char* begin, const char* end, const std::string& source, size_t firstLine = 1)
-      : p_(begin), end_(end), source_(source), line_(firstLine) {}
+  TextScanner(const char* begin, const char* end, const std::string& source, size_t firstLine = 1,
+              LineContinuation continuation = LineContinuation::None)
+      : begin_(begin), p_(begin), end_(end), source_(source), line_(firstLine),
+        continuation_(continuation == LineContinuation::Backslash) {}
 
   size_t line() const { return line_; }
   const char* position() const { return p_; }
@@ -105,30 +141,42 @@ public:
   void rewindTo(const char* p) { p_ = p; }
 
   // ---- Line mode (OBJ, OFF)
-  // Skips blanks, never a newline.
+  // Skips blanks (and line continuations, when enabled), never a newline.
   void skipBlanks() {
-    while (p_ != end_ && isBlank(*p_)) p_++;
+    while (true) {
+      while (p_ != end_ && isBlank(*p_)) p_++;
+      if (!continuation_ || p_ == end_ || *p_ != '\\') return;
+      const char* next = skipContinuation(p_, end_);
+      if (next == p_) return;
+      p_ = next;
+      line_++;
+    }
   }
   // Skips blanks; true when nothing but (optionally) a '#' comment is left on this line.
   bool atLineEnd(bool hashComments) {
     skipBlanks();
     return p_ == end_ || *p_ == '\n' || (hashComments && *p_ == '#');
   }
-  // Moves past the next '\n'; false (and at end) when there is none.
-  bool nextLine() {
-    if (p_ != end_ && *p_ == '\n') { // common case: the record was read up to its newline
-      p_++;
+  // Moves past the next '\n'; false (and at end) when there is none. With continuations enabled
+  // and `followContinuations` (a record's line, not a comment line), past the '\n' that ends the
+  // logical line.
+  bool nextLine(bool followContinuations = true) {
+    const bool follow = continuation_ && followContinuations;
+    if (p_ != end_ && *p_ == '\n' && !(follow && continuesAfter(begin_, p_))) {
+      p_++; // common case: the record was read up to its newline
       line_++;
       return true;
     }
-    const void* nl = std::memchr(p_, '\n', size_t(end_ - p_));
-    if (nl == nullptr) {
-      p_ = end_;
-      return false;
+    while (true) {
+      const void* nl = std::memchr(p_, '\n', size_t(end_ - p_));
+      if (nl == nullptr) {
+        p_ = end_;
+        return false;
+      }
+      p_ = static_cast<const char*>(nl) + 1;
+      line_++;
+      if (!follow || !continuesAfter(begin_, p_ - 1)) return true;
     }
-    p_ = static_cast<const char*>(nl) + 1;
-    line_++;
-    return true;
   }
 
   // ---- Token mode (ASCII PLY, ASCII STL)
@@ -142,10 +190,12 @@ public:
   }
 
   // ---- Tokens. These start at the current position: skip blanks or whitespace first.
-  // The characters up to the next blank/newline (empty at a line end).
+  // The characters up to the next blank/newline (empty at a line end). With continuations, a
+  // '\\' that ends the line ends the token and is left for skipBlanks().
   std::string_view token() {
     const char* start = p_;
     while (p_ != end_ && !isSpace(*p_)) p_++;
+    if (continuation_ && p_ != start && p_[-1] == '\\' && skipContinuation(p_ - 1, end_) != p_ - 1) p_--;
     return std::string_view(start, size_t(p_ - start));
   }
 
@@ -178,7 +228,8 @@ public:
     if (q != end_ && *q == '+' && end_ - q > 1 && q[1] != '-' && q[1] != '+') q++;
     double value;
     std::from_chars_result r = std::from_chars(q, end_, value, std::chars_format::general);
-    if (r.ec == std::errc() && (r.ptr == end_ || isSpace(*r.ptr)) && std::isfinite(value)) {
+    if (r.ec == std::errc() && (r.ptr == end_ || isSpace(*r.ptr) || (continuation_ && skipContinuation(r.ptr, end_) != r.ptr)) &&
+        std::isfinite(value)) {
       p_ = r.ptr;
       return value;
     }
@@ -216,10 +267,12 @@ private:
     return false;
   }
 
+  const char* begin_;
   const char* p_;
   const char* end_;
   const std::string& source_;
   size_t line_;
+  bool continuation_;
 };
 
 // Case-insensitive ASCII comparison.
