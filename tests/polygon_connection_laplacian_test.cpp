@@ -20,18 +20,50 @@ Eigen::VectorXcd constantFieldInVertexFrames(VertexPositionGeometry& g, const Ve
   return x;
 }
 
-TEST(PolygonConnectionLaplacian, HermitianAndPositiveSemidefinite) {
-  for (const TestMesh& m : polygonTestMeshes()) {
+// Hermitian on every mesh, by construction (½z at (i, j), ½z̄ at (j, i)).
+TEST(PolygonConnectionLaplacian, Hermitian) {
+  std::vector<TestMesh> meshes = polygonTestMeshes();
+  for (const TestMesh& m : triangleTestMeshes()) meshes.push_back(m);
+  for (const TestMesh& m : meshes) {
     forBothModes(m, [](SurfaceMesh&, VertexPositionGeometry& g) {
       g.requirePolygonVertexConnectionLaplacian();
       const ComplexSparse& L = g.polygonVertexConnectionLaplacian;
       ASSERT_EQ(L.rows(), Eigen::Index(g.mesh.nVertices()));
       EXPECT_TRUE(dense(L).allFinite());
       EXPECT_LT(relativeDifference(ComplexSparse(L.adjoint()), L), 1e-15);
-      Eigen::VectorXd spectrum = hermitianEigenvalues(L);
+    });
+  }
+}
+
+// Positive semidefinite where every 2×2 block of the per-face transport is a rotation, i.e. where
+// each vertex's area-weighted normal (the transport's) equals its angle-weighted one (the frame's):
+// planar meshes, and meshes whose vertex stars are symmetric (the Platonic solids).
+TEST(PolygonConnectionLaplacian, PositiveSemidefiniteWhereTheNormalsAgree) {
+  for (const TestMesh& m : {mixedPlanarMesh(5), jitteredQuadGrid(5, 0.3), planarGrid(4, 5), cubeQuads(), octahedron(),
+                            icosahedron()}) {
+    forBothModes(m, [](SurfaceMesh&, VertexPositionGeometry& g) {
+      g.requirePolygonVertexConnectionLaplacian();
+      Eigen::VectorXd spectrum = hermitianEigenvalues(g.polygonVertexConnectionLaplacian);
       EXPECT_GT(spectrum.minCoeff(), -1e-12 * spectrum.maxCoeff());
     });
   }
+}
+
+// Elsewhere it need not be (the reference's formula, which meshq follows, drops the
+// anti-conformal part of the other blocks): an open triangulated cylinder has a negative
+// eigenvalue well beyond rounding, which shrinks under refinement (observed: −1.3e-3, −1.6e-4,
+// −2.1e-5 against a largest eigenvalue of ~8, a factor 8 per halving of the mesh size).
+TEST(PolygonConnectionLaplacian, IndefiniteOnIrregularCurvedMeshes) {
+  std::vector<double> smallest;
+  for (int n : {10, 20, 40}) {
+    auto [mesh, g] = makeManifold(cylinder(1., 2., n, 2 * n / 5));
+    g->requirePolygonVertexConnectionLaplacian();
+    Eigen::VectorXd spectrum = hermitianEigenvalues(g->polygonVertexConnectionLaplacian);
+    EXPECT_LT(spectrum.minCoeff(), -1e-6 * spectrum.maxCoeff()) << n;
+    smallest.push_back(spectrum.minCoeff());
+  }
+  EXPECT_LT(std::fabs(smallest[1]), 0.25 * std::fabs(smallest[0]));
+  EXPECT_LT(std::fabs(smallest[2]), 0.25 * std::fabs(smallest[1]));
 }
 
 // On a planar mesh every vertex frame lies in the plane and transport is the identity, so a

@@ -58,7 +58,7 @@ public:
   GC_DECLARE_QUANTITY(RealSparse, polygonDivergenceMatrix, PolygonDivergenceMatrix)
   // diag(Σ_{f ∋ v} A_f / deg f).
   GC_DECLARE_QUANTITY(RealSparse, polygonVertexLumpedMassMatrix, PolygonVertexLumpedMassMatrix)
-  // Complex, Hermitian PSD, in the vertexTangentBasis frames (the reference throws on
+  // Complex Hermitian (PSD on planar meshes, not in general), in the vertexTangentBasis frames (the reference throws on
   // non-triangular manifold meshes; meshq needs no face frame, see docs/CONVENTIONS.md).
   GC_DECLARE_QUANTITY(ComplexSparse, polygonVertexConnectionLaplacian, PolygonVertexConnectionLaplacian)
   // Computed together by requirePolygonDECOperators(). 1-forms live on halfedges (H = nHalfedges,
