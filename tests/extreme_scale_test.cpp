@@ -58,7 +58,9 @@ void expectScaleFree(const TestMesh& m, double s, bool manifold, bool inRange) {
     for (int k = 0; k < 2; k++) {
       EXPECT_LT(maxDifference(a.faceTangentBasis[f][k], b.faceTangentBasis[f][k]), tolerance) << where << " face " << f;
     }
-    if (inRange) EXPECT_NEAR(b.faceAreas[f] / s / s, a.faceAreas[f], tolerance * a.faceAreas[f]) << where << " face " << f;
+    if (inRange) {
+      EXPECT_NEAR(b.faceAreas[f] / s / s, a.faceAreas[f], tolerance * a.faceAreas[f]) << where << " face " << f;
+    }
     // The immediate agrees with the cached value bit for bit at this scale too.
     const Vector3 immediate = b.faceNormal(mesh.face(f));
     for (int k = 0; k < 3; k++) EXPECT_TRUE(sameBits(immediate[k], b.faceNormals[f][k])) << where << " face " << f;
@@ -143,7 +145,8 @@ TEST(ExtremeScale, PrincipalCurvaturesScaleInversely) {
     for (size_t v = 0; v < mesh->nVertices(); v++) {
       // The discriminant (H/A)² − K/A cancels near umbilics, so a relative 1e-16 change of the
       // positions (rounding when scaling) moves κ by more than that there.
-      const double scale = std::fabs(a->vertexMaxPrincipalCurvatures[v]) + std::fabs(a->vertexMinPrincipalCurvatures[v]);
+      const double scale =
+          std::fabs(a->vertexMaxPrincipalCurvatures[v]) + std::fabs(a->vertexMinPrincipalCurvatures[v]);
       EXPECT_NEAR(b->vertexMinPrincipalCurvatures[v] * s, a->vertexMinPrincipalCurvatures[v], 1e-9 * scale) << s;
       EXPECT_NEAR(b->vertexMaxPrincipalCurvatures[v] * s, a->vertexMaxPrincipalCurvatures[v], 1e-9 * scale) << s;
     }
@@ -170,8 +173,9 @@ TEST(ExtremeScale, OrdinaryScalesKeepThePlainFormulasBits) {
       EXPECT_TRUE(sameBits(g->faceAreas[f], 0.5 * norm(cross(p1 - p0, p2 - p0))));
     }
     for (Edge e : mesh->edges()) {
-      EXPECT_TRUE(sameBits(g->edgeLengths[e],
-                           norm(g->vertexPositions[e.halfedge().tipVertex()] - g->vertexPositions[e.halfedge().tailVertex()])));
+      const Halfedge h = e.halfedge();
+      const Vector3 d = g->vertexPositions[h.tipVertex()] - g->vertexPositions[h.tailVertex()];
+      EXPECT_TRUE(sameBits(g->edgeLengths[e], norm(d)));
     }
     for (Halfedge h : mesh->interiorHalfedges()) {
       const Vector3 u = g->vertexPositions[h.tailVertex()] - g->vertexPositions[h.next().tipVertex()];

@@ -264,11 +264,13 @@ TEST(IoHostile, ByteOrderMarkIsSkipped) {
 TEST(IoHostile, ObjBackslashContinuesARecord) {
   const std::string plain = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 4 3\n";
   expectSameMesh(parse(plain, "obj"), parse("v 0 0 0\nv 1 0 \\\n 0\nv 0 1 0\nv 1 1 0\nf 1 2 \\\n4 3\n", "obj"));
-  expectSameMesh(parse(plain, "obj"), parse("v 0 0 0\r\nv 1 0 0\r\nv 0 1 0\r\nv 1 1 0\r\nf 1 2\\\r\n4\\\r\n3\r\n", "obj"));
+  expectSameMesh(parse(plain, "obj"),
+                 parse("v 0 0 0\r\nv 1 0 0\r\nv 0 1 0\r\nv 1 1 0\r\nf 1 2\\\r\n4\\\r\n3\r\n", "obj"));
   expectSameMesh(parse(plain, "obj"), parse("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\n  \\\nf 1 2 4 3\n", "obj"));
   expectSameMesh(parse(plain, "obj"), parse("v\\\n0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf\\\n1 2 4 3\n", "obj"));
   // A comment ending in a backslash (a Windows path) does not swallow the next record.
-  expectSameMesh(parse(plain, "obj"), parse("# from C:\\models\\\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 4 3\n", "obj"));
+  expectSameMesh(parse(plain, "obj"),
+                 parse("# from C:\\models\\\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 4 3\n", "obj"));
   EXPECT_NE(parseError("v 0 0 0\nv 1 0 0\nv 0 1 \\\n0\nf 1 2 \\\n 9\n", "obj")
                 .find("line 6: vertex index 9 is out of range"),
             std::string::npos);

@@ -154,7 +154,8 @@ bool InputGuard::textStop(const char* data, size_t size, size_t& keep, std::stri
         return textStop(data, size, keep, reason);
       }
       mode_ = Mode::PlyBinaryBody;
-      limit_ = limits.bodyOffset + std::min(limits.maxBodyBytes, std::numeric_limits<size_t>::max() - limits.bodyOffset);
+      limit_ = limits.bodyOffset +
+               std::min(limits.maxBodyBytes, std::numeric_limits<size_t>::max() - limits.bodyOffset);
       return stop(data, size, keep, reason);
     }
     if (!lineCanBeRead(data + lineStart_, nl)) {
@@ -219,7 +220,8 @@ bool InputGuard::stop(const char* data, size_t size, size_t& keep, std::string& 
     if (size < 84) return false;
     const char* p = data + utf8BomLength(data, size);
     while (p != data + size && isSpace(*p)) p++;
-    const bool solid = size_t(data + size - p) > 5 && equalsIgnoreCase(std::string_view(p, 5), "solid") && isSpace(p[5]);
+    const bool solid =
+        size_t(data + size - p) > 5 && equalsIgnoreCase(std::string_view(p, 5), "solid") && isSpace(p[5]);
     const uint32_t count = readUint32LE(data + 80);
     limit_ = 84 + 50 * size_t(count);
     // Four text bytes as the count (printable ASCII, tab, CR, LF, or UTF-8 bytes >= 0x80): a
@@ -302,8 +304,8 @@ FileBuffer readWholeFile(const std::string& filename, const std::string& type) {
   uintmax_t size = regular ? std::filesystem::file_size(filename, ec) : 0;
   if (ec) size = 0;
   InputGuard guard(type);
-  FileBuffer buffer =
-      readAll(size_t(size), regular ? nullptr : &guard, [&](char* dst, size_t n) { return std::fread(dst, 1, n, file); });
+  FileBuffer buffer = readAll(size_t(size), regular ? nullptr : &guard,
+                              [&](char* dst, size_t n) { return std::fread(dst, 1, n, file); });
   if (std::ferror(file)) throwFileError(filename, std::string("read error: ") + std::strerror(errno));
   return buffer;
 }

@@ -177,7 +177,8 @@ public:
   ChunkParser(TextScanner& scanner, const ChunkBase& base, const Counts& counted, const Totals& totals, FlatSoup& soup,
               std::vector<Vector2>& uvs, ChunkOutput& output)
       : sc_(scanner), totals_(totals), soup_(soup), uvs_(uvs), out_(output), nV_(base.v), nVT_(base.vt),
-        nVN_(base.vn), nF_(base.f), endV_(base.v + counted.v), endVT_(base.vt + counted.vt), endF_(base.f + counted.f) {}
+        nVN_(base.vn), nF_(base.f), endV_(base.v + counted.v), endVT_(base.vt + counted.vt),
+        endF_(base.f + counted.f) {}
 
   // Blank and comment lines end at their '\n'; a record's line may be continued (countChunk()).
   void run() {

@@ -228,8 +228,9 @@ public:
     if (q != end_ && *q == '+' && end_ - q > 1 && q[1] != '-' && q[1] != '+') q++;
     double value;
     std::from_chars_result r = std::from_chars(q, end_, value, std::chars_format::general);
-    if (r.ec == std::errc() && (r.ptr == end_ || isSpace(*r.ptr) || (continuation_ && skipContinuation(r.ptr, end_) != r.ptr)) &&
-        std::isfinite(value)) {
+    const bool separated =
+        r.ptr == end_ || isSpace(*r.ptr) || (continuation_ && skipContinuation(r.ptr, end_) != r.ptr);
+    if (r.ec == std::errc() && separated && std::isfinite(value)) {
       p_ = r.ptr;
       return value;
     }

@@ -11,7 +11,9 @@ double faceAreaRescaled(const MeshView& m, const Vector3* p, size_t f) {
   const size_t h0 = m.fHalfedge[f];
   const Vector3& p0 = p[m.tail(h0)];
   double largest = 0.;
-  for (size_t h = m.heNext[h0]; h != h0; h = m.heNext[h]) largest = std::max(largest, maxAbsComponent(p[m.tail(h)] - p0));
+  for (size_t h = m.heNext[h0]; h != h0; h = m.heNext[h]) {
+    largest = std::max(largest, maxAbsComponent(p[m.tail(h)] - p0));
+  }
   const int k = rescaleExponent(largest);
   Vector3 doubleVectorArea = Vector3::zero();
   for (size_t h = m.heNext[h0]; m.heNext[h] != h0; h = m.heNext[h]) {

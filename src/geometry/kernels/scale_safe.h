@@ -34,7 +34,9 @@ inline double maxAbsComponent(const Vector3& v) {
 // to rescale: the plain formula's result stands).
 inline int rescaleExponent(double maxAbs) { return maxAbs > 0. && maxAbs <= DBL_MAX ? std::ilogb(maxAbs) : 0; }
 
-inline Vector3 ldexp(const Vector3& v, int k) { return Vector3{std::ldexp(v.x, k), std::ldexp(v.y, k), std::ldexp(v.z, k)}; }
+inline Vector3 ldexp(const Vector3& v, int k) {
+  return Vector3{std::ldexp(v.x, k), std::ldexp(v.y, k), std::ldexp(v.z, k)};
+}
 
 // Slow paths (out of line: they are rare).
 Vector3 unitRescaled(const Vector3& v);
