@@ -206,6 +206,11 @@ TEST(IoHostile, AsciiPlyRecordsAreLines) {
             std::string::npos);
   // Blank lines between records are still fine, and CRLF too.
   EXPECT_EQ(parse(head + "0 0 0\r\n\n1 0 0\r\n0 1 0\r\n3 0 1 2\r\n", "ply").nFaces(), 1u);
+  // Through a stream, with an indented end_header (the guard finds the header's end as the parser).
+  std::string indented = head;
+  indented.replace(indented.find("end_header"), 10, "  end_header");
+  std::istringstream in(indented + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  EXPECT_EQ(errorOf([&] { readSurfaceMesh(in, "ply"); }), "");
 }
 
 // A "solid" header with the size of a binary STL (but another count): the ASCII error is kept

@@ -138,8 +138,7 @@ bool InputGuard::textStop(const char* data, size_t size, size_t& keep, std::stri
   while (from < limit) {
     const char* nl = static_cast<const char*>(std::memchr(data + from, '\n', limit - from));
     if (nl == nullptr) break;
-    if (mode_ == Mode::PlyHeader && size_t(nl - data) - lineStart_ >= 10 &&
-        std::memcmp(data + lineStart_, "end_header", 10) == 0) {
+    if (mode_ == Mode::PlyHeader && firstToken(data + lineStart_, nl, false) == "end_header") {
       // The header is complete: the body's rules from here.
       PlyBodyLimits limits;
       if (plyHeaderState(data, size_t(nl - data) + 1, limits) != PlyHeaderState::Complete) {

@@ -659,14 +659,17 @@ size_t saturatingMulAdd(unsigned long long a, unsigned long long b, size_t c) {
 } // namespace
 
 PlyHeaderState plyHeaderState(const char* data, size_t size, PlyBodyLimits& limits) {
-  // The header is complete once a line that starts with end_header has ended.
+  // The header is complete once a line whose first word is end_header has ended.
   const char* p = data;
   const char* end = data + size;
   const char* headerEnd = nullptr;
+  const std::string source = "<header>";
   while (p != end) {
     const char* nl = static_cast<const char*>(std::memchr(p, '\n', size_t(end - p)));
     if (nl == nullptr) break;
-    if (size_t(nl - p) >= 10 && std::memcmp(p, "end_header", 10) == 0) {
+    TextScanner line(p, nl, source);
+    line.skipBlanks();
+    if (line.token() == "end_header") {
       headerEnd = nl + 1;
       break;
     }
@@ -675,7 +678,7 @@ PlyHeaderState plyHeaderState(const char* data, size_t size, PlyBodyLimits& limi
   if (headerEnd == nullptr) return PlyHeaderState::Incomplete;
   PlyHeader header;
   try {
-    header = parseHeader(data, size_t(headerEnd - data), "<header>");
+    header = parseHeader(data, size_t(headerEnd - data), source);
   } catch (const std::runtime_error&) {
     return PlyHeaderState::Invalid;
   }
