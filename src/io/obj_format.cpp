@@ -56,7 +56,7 @@ bool isIgnoredKeyword(std::string_view keyword) {
 }
 
 // Both passes classify lines with this function, so their counts always agree.
-ObjRecord classify(std::string_view keyword) {
+inline ObjRecord classify(std::string_view keyword) {
   if (keyword == "v") return ObjRecord::Vertex;
   if (keyword == "vt") return ObjRecord::TexCoord;
   if (keyword == "vn") return ObjRecord::Normal;
@@ -67,13 +67,16 @@ ObjRecord classify(std::string_view keyword) {
 
 struct Counts {
   size_t newlines = 0, v = 0, vt = 0, vn = 0, f = 0;
+  bool continued = false; // some line ends with a continuation backslash
 };
 
-// Whether the keyword at p (which ends at a blank, a newline, a line continuation or `end`, as
-// TextScanner::token() has it) is exactly `word`.
+// Whether the keyword at p (which ends at a blank, a newline, a line continuation when they are
+// read, or `end`, as the scanner's token() has it) is exactly `word`.
+template <bool Continuations>
 inline bool keywordIs(const char* p, const char* end, const char* word, size_t length) {
   return size_t(end - p) >= length && std::memcmp(p, word, length) == 0 &&
-         (size_t(end - p) == length || isSpace(p[length]) || skipContinuation(p + length, end) != p + length);
+         (size_t(end - p) == length || isSpace(p[length]) ||
+          (Continuations && skipContinuation(p + length, end) != p + length));
 }
 
 // Counts lines and v / vt / vn / f records. A record's keyword is what classify() sees: the
@@ -81,28 +84,31 @@ inline bool keywordIs(const char* p, const char* end, const char* word, size_t l
 // record's logical line ends at the first '\n' not preceded by a continuation backslash; a comment
 // line ('#' first) ends at its first '\n' (comments are not continued, so that a comment ending in
 // a Windows path does not swallow the next record). ChunkParser::run() follows the same rules.
+// Without Continuations every line is a record, and `continued` notes whether any line ends with
+// a backslash, i.e. whether the chunk must be counted again with them.
+template <bool Continuations>
 Counts countChunk(const char* p, const char* end) {
   Counts c;
   const char* const begin = p;
   while (p != end) {
     while (true) {
       while (p != end && isBlank(*p)) p++;
-      const char* next = skipContinuation(p, end);
+      const char* next = Continuations ? skipContinuation(p, end) : p;
       if (next == p) break;
       c.newlines++;
       p = next;
     }
-    bool followContinuations = true;
+    bool followContinuations = Continuations;
     if (p != end) {
       if (*p == 'v') {
-        if (keywordIs(p, end, "v", 1)) {
+        if (keywordIs<Continuations>(p, end, "v", 1)) {
           c.v++;
-        } else if (keywordIs(p, end, "vt", 2)) {
+        } else if (keywordIs<Continuations>(p, end, "vt", 2)) {
           c.vt++;
-        } else if (keywordIs(p, end, "vn", 2)) {
+        } else if (keywordIs<Continuations>(p, end, "vn", 2)) {
           c.vn++;
         }
-      } else if (keywordIs(p, end, "f", 1)) {
+      } else if (keywordIs<Continuations>(p, end, "f", 1)) {
         c.f++;
       } else if (*p == '#' || *p == '\n') {
         followContinuations = false;
@@ -114,6 +120,10 @@ Counts countChunk(const char* p, const char* end) {
       if (nl == nullptr) break;
       c.newlines++;
       p = nl + 1;
+      if (!Continuations) {
+        c.continued = c.continued || continuesAfter(begin, nl);
+        break;
+      }
       if (!followContinuations || !continuesAfter(begin, nl)) break;
     }
     if (nl == nullptr) break;
@@ -171,10 +181,11 @@ struct ChunkOutput {
   std::vector<size_t> uvIndices;
 };
 
+template <typename Scanner>
 class ChunkParser {
 public:
   // Writes positions and, in faceStart[f + 1], the degree of face f.
-  ChunkParser(TextScanner& scanner, const ChunkBase& base, const Counts& counted, const Totals& totals, FlatSoup& soup,
+  ChunkParser(Scanner& scanner, const ChunkBase& base, const Counts& counted, const Totals& totals, FlatSoup& soup,
               std::vector<Vector2>& uvs, ChunkOutput& output)
       : sc_(scanner), totals_(totals), soup_(soup), uvs_(uvs), out_(output), nV_(base.v), nVT_(base.vt),
         nVN_(base.vn), nF_(base.f), endV_(base.v + counted.v), endVT_(base.vt + counted.vt),
@@ -271,8 +282,6 @@ private:
 
   // Splits "i[/[t][/[n]]]" and resolves each present field to a 0-based index.
   void splitFaceToken(std::string_view tok, size_t fields[3]) {
-    static const char* const names[3] = {"vertex", "texture coordinate", "normal"};
-    static const char* const plurals[3] = {"vertices", "texture coordinates", "normals"};
     const size_t readSoFar[3] = {nV_, nVT_, nVN_};
     const size_t totals[3] = {totals_.v, totals_.vt, totals_.vn};
     size_t field = 0;
@@ -283,7 +292,7 @@ private:
       while (fieldEnd != end && *fieldEnd != '/') fieldEnd++;
       const bool slash = fieldEnd != end;
       if (fieldEnd != p) {
-        fields[field] = resolveIndex(p, fieldEnd, readSoFar[field], totals[field], names[field], plurals[field], tok);
+        fields[field] = resolveIndex(p, fieldEnd, readSoFar[field], totals[field], field, tok);
       } else if (field == 0) {
         sc_.fail("face corner " + quoteToken(tok) + " has no vertex index");
       }
@@ -293,29 +302,43 @@ private:
     }
   }
 
-  size_t resolveIndex(const char* first, const char* last, size_t readSoFar, size_t total, const char* kind,
-                      const char* kinds, std::string_view tok) {
+  // Field 0, 1, 2 of a face corner: a vertex, texture coordinate or normal index. The checks stay
+  // here; the messages are built in indexError(), out of the hot path.
+  size_t resolveIndex(const char* first, const char* last, size_t readSoFar, size_t total, size_t field,
+                      std::string_view tok) {
     long long idx;
-    if (!parseInteger(first, last, idx)) {
-      sc_.fail(std::string("invalid ") + kind + " index " + quoteToken(std::string_view(first, size_t(last - first))) +
-               " in face corner " + quoteToken(tok) + " (expected a non-zero integer)");
-    }
+    if (!parseInteger(first, last, idx)) indexError(first, last, 0, readSoFar, total, field, tok);
     if (idx > 0) {
-      if (static_cast<unsigned long long>(idx) > total) {
-        sc_.fail(std::string(kind) + " index " + std::to_string(idx) + " is out of range (the file has " +
-                 countOf(total, kind, kinds) + ")");
-      }
+      if (static_cast<unsigned long long>(idx) > total) indexError(first, last, idx, readSoFar, total, field, tok);
       return size_t(idx - 1);
     }
-    if (idx == 0) sc_.fail(std::string(kind) + " index 0 is invalid (OBJ indices start at 1)");
-    if (idx < -static_cast<long long>(readSoFar)) {
-      sc_.fail(std::string("relative ") + kind + " index " + std::to_string(idx) + " reaches before the first " +
-               kind + " (only " + countOf(readSoFar, kind, kinds) + " read so far)");
+    if (idx == 0 || idx < -static_cast<long long>(readSoFar)) {
+      indexError(first, last, idx, readSoFar, total, field, tok);
     }
     return size_t(static_cast<long long>(readSoFar) + idx);
   }
 
-  TextScanner& sc_;
+  // The message for an index that resolveIndex() refused (idx is 0 when it did not parse).
+  [[noreturn]] void indexError(const char* first, const char* last, long long idx, size_t readSoFar, size_t total,
+                               size_t field, std::string_view tok) const {
+    static const char* const names[3] = {"vertex", "texture coordinate", "normal"};
+    static const char* const plurals[3] = {"vertices", "texture coordinates", "normals"};
+    const std::string kind = names[field];
+    long long parsed;
+    if (!parseInteger(first, last, parsed)) {
+      sc_.fail("invalid " + kind + " index " + quoteToken(std::string_view(first, size_t(last - first))) +
+               " in face corner " + quoteToken(tok) + " (expected a non-zero integer)");
+    }
+    if (idx > 0) {
+      sc_.fail(kind + " index " + std::to_string(idx) + " is out of range (the file has " +
+               countOf(total, names[field], plurals[field]) + ")");
+    }
+    if (idx == 0) sc_.fail(kind + " index 0 is invalid (OBJ indices start at 1)");
+    sc_.fail("relative " + kind + " index " + std::to_string(idx) + " reaches before the first " + kind + " (only " +
+             countOf(readSoFar, names[field], plurals[field]) + " read so far)");
+  }
+
+  Scanner& sc_;
   const Totals& totals_;
   FlatSoup& soup_;
   std::vector<Vector2>& uvs_;
@@ -369,10 +392,20 @@ void readObj(const char* data, size_t size, const std::string& source, FlatSoup&
   const size_t nChunks = chooseChunkCount(size);
   const std::vector<const char*> starts = splitAtLines(data, data + size, nChunks);
 
-  // Pass 1: count records per chunk.
+  // Pass 1: count records per chunk; again, with line continuations, if any line ends with one.
   std::vector<Counts> counts(nChunks);
 #pragma omp parallel for schedule(dynamic, 1) if (nChunks > 1)
-  for (long long c = 0; c < static_cast<long long>(nChunks); c++) counts[c] = countChunk(starts[c], starts[c + 1]);
+  for (long long c = 0; c < static_cast<long long>(nChunks); c++) {
+    counts[c] = countChunk<false>(starts[c], starts[c + 1]);
+  }
+  bool continued = false;
+  for (const Counts& c : counts) continued = continued || c.continued;
+  if (continued) {
+#pragma omp parallel for schedule(dynamic, 1) if (nChunks > 1)
+    for (long long c = 0; c < static_cast<long long>(nChunks); c++) {
+      counts[c] = countChunk<true>(starts[c], starts[c + 1]);
+    }
+  }
 
   std::vector<ChunkBase> bases(nChunks);
   for (size_t c = 1; c < nChunks; c++) {
@@ -395,8 +428,13 @@ void readObj(const char* data, size_t size, const std::string& source, FlatSoup&
 #pragma omp parallel for schedule(dynamic, 1) if (nChunks > 1)
   for (long long c = 0; c < static_cast<long long>(nChunks); c++) {
     try {
-      TextScanner scanner(starts[c], starts[c + 1], source, bases[c].line, LineContinuation::Backslash);
-      ChunkParser(scanner, bases[c], counts[c], totals, out, uvs, chunks[c]).run();
+      if (continued) {
+        BasicTextScanner<true> scanner(starts[c], starts[c + 1], source, bases[c].line);
+        ChunkParser<BasicTextScanner<true>>(scanner, bases[c], counts[c], totals, out, uvs, chunks[c]).run();
+      } else {
+        TextScanner scanner(starts[c], starts[c + 1], source, bases[c].line);
+        ChunkParser<TextScanner>(scanner, bases[c], counts[c], totals, out, uvs, chunks[c]).run();
+      }
     } catch (...) {
       errors[c] = std::current_exception();
     }

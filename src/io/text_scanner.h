@@ -9,9 +9,10 @@
 //     are rejected). Values too small for a double underflow to 0 or a subnormal; too large ones
 //     are errors.
 //   - Every failure throws std::runtime_error("<source>, line <n>: <what>").
-//   - Line continuation (OBJ only, when constructed with LineContinuation::Backslash): a '\\'
-//     directly before a line end ("\\\n" or "\\\r\n") joins the next line to this one; it reads
-//     as a blank, and line numbers still count physical lines.
+//   - Line continuation (BasicTextScanner<true>, for OBJ files that have any): a '\\' directly
+//     before a line end ("\\\n" or "\\\r\n") joins the next line to this one; it reads as a
+//     blank, and line numbers still count physical lines. TextScanner = BasicTextScanner<false>
+//     has none of these checks.
 
 #include <cerrno>
 #include <charconv>
@@ -120,14 +121,11 @@ bool parseInteger(const char* first, const char* last, Int& value) {
   return true;
 }
 
-enum class LineContinuation { None, Backslash };
-
-class TextScanner {
+template <bool Continuations>
+class BasicTextScanner {
 public:
-  TextScanner(const char* begin, const char* end, const std::string& source, size_t firstLine = 1,
-              LineContinuation continuation = LineContinuation::None)
-      : begin_(begin), p_(begin), end_(end), source_(source), line_(firstLine),
-        continuation_(continuation == LineContinuation::Backslash) {}
+  BasicTextScanner(const char* begin, const char* end, const std::string& source, size_t firstLine = 1)
+      : begin_(begin), p_(begin), end_(end), source_(source), line_(firstLine) {}
 
   size_t line() const { return line_; }
   const char* position() const { return p_; }
@@ -273,8 +271,10 @@ private:
   const char* end_;
   const std::string& source_;
   size_t line_;
-  bool continuation_;
+  static constexpr bool continuation_ = Continuations;
 };
+
+using TextScanner = BasicTextScanner<false>;
 
 // Case-insensitive ASCII comparison.
 inline bool equalsIgnoreCase(std::string_view a, std::string_view b) {
