@@ -159,7 +159,8 @@
   X(Cached, RealSparse, polygonVertexLumpedMassMatrix, PolygonVertexLumpedMassMatrix, Polygon, Any,                    \
     "V×V diag(Σ_{f ∋ v} A_f / deg f)")                                                                                 \
   X(Cached, ComplexSparse, polygonVertexConnectionLaplacian, PolygonVertexConnectionLaplacian, Polygon, Any,           \
-    "V×V Hermitian connection Laplacian of de Goes et al. 2020 in the vertexTangentBasis frames")                      \
+    "V×V Hermitian connection Laplacian of de Goes et al. 2020 in the vertexTangentBasis frames; PSD "        \
+    "where the area- and angle-weighted vertex normals agree (planar meshes), indefinite in general")                      \
   X(PolygonDECOperators, RealSparse, polygonD0, PolygonD0, PolygonDEC, Any,                                            \
     "H×V: −1 at the tail, +1 at the tip of each interior halfedge (exterior rows empty)")                              \
   X(PolygonDECOperators, RealSparse, polygonD1, PolygonD1, PolygonDEC, Any, "F×H: +1 for every side of a face")        \

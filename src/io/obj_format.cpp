@@ -16,6 +16,9 @@
 // far (-1 = the latest). The same rules apply to vt and vn indices.
 // UVs: paramCoordinates is filled only if some face corner has a vt index; corners without one
 // get (0, 0).
+// A leading UTF-8 byte-order mark is skipped. A record line that ends with '\' (before "\n" or
+// "\r\n") continues on the next line, as in the OBJ specification; the backslash reads as a blank
+// and errors still name physical lines. Comment lines are not continued.
 
 #include "io/flat_soup.h"
 #include "io/mesh_formats.h"
@@ -53,7 +56,7 @@ bool isIgnoredKeyword(std::string_view keyword) {
 }
 
 // Both passes classify lines with this function, so their counts always agree.
-ObjRecord classify(std::string_view keyword) {
+inline ObjRecord classify(std::string_view keyword) {
   if (keyword == "v") return ObjRecord::Vertex;
   if (keyword == "vt") return ObjRecord::TexCoord;
   if (keyword == "vn") return ObjRecord::Normal;
@@ -64,51 +67,89 @@ ObjRecord classify(std::string_view keyword) {
 
 struct Counts {
   size_t newlines = 0, v = 0, vt = 0, vn = 0, f = 0;
+  bool continued = false; // some line ends with a continuation backslash
 };
 
-// Whether the keyword at p (which ends at a blank, a newline or `end`) is exactly `word`.
+// Whether the keyword at p (which ends at a blank, a newline, a line continuation when they are
+// read, or `end`, as the scanner's token() has it) is exactly `word`.
+template <bool Continuations>
 inline bool keywordIs(const char* p, const char* end, const char* word, size_t length) {
   return size_t(end - p) >= length && std::memcmp(p, word, length) == 0 &&
-         (size_t(end - p) == length || isSpace(p[length]));
+         (size_t(end - p) == length || isSpace(p[length]) ||
+          (Continuations && skipContinuation(p + length, end) != p + length));
 }
 
 // Counts lines and v / vt / vn / f records. A record's keyword is what classify() sees: the
-// characters after leading blanks up to the next blank or newline.
+// characters after leading blanks (and line continuations) up to the next blank or newline. A
+// record's logical line ends at the first '\n' not preceded by a continuation backslash; a comment
+// line ('#' first) ends at its first '\n' (comments are not continued, so that a comment ending in
+// a Windows path does not swallow the next record). ChunkParser::run() follows the same rules.
+// Without Continuations every line is a record, and `continued` notes whether any line ends with
+// a backslash, i.e. whether the chunk must be counted again with them.
+template <bool Continuations>
 Counts countChunk(const char* p, const char* end) {
   Counts c;
+  const char* const begin = p;
   while (p != end) {
-    while (p != end && isBlank(*p)) p++;
+    while (true) {
+      while (p != end && isBlank(*p)) p++;
+      const char* next = Continuations ? skipContinuation(p, end) : p;
+      if (next == p) break;
+      c.newlines++;
+      p = next;
+    }
+    bool followContinuations = Continuations;
     if (p != end) {
       if (*p == 'v') {
-        if (keywordIs(p, end, "v", 1)) {
+        if (keywordIs<Continuations>(p, end, "v", 1)) {
           c.v++;
-        } else if (keywordIs(p, end, "vt", 2)) {
+        } else if (keywordIs<Continuations>(p, end, "vt", 2)) {
           c.vt++;
-        } else if (keywordIs(p, end, "vn", 2)) {
+        } else if (keywordIs<Continuations>(p, end, "vn", 2)) {
           c.vn++;
         }
-      } else if (keywordIs(p, end, "f", 1)) {
+      } else if (keywordIs<Continuations>(p, end, "f", 1)) {
         c.f++;
+      } else if (*p == '#' || *p == '\n') {
+        followContinuations = false;
       }
     }
-    const void* nl = std::memchr(p, '\n', size_t(end - p));
+    const char* nl;
+    while (true) {
+      nl = static_cast<const char*>(std::memchr(p, '\n', size_t(end - p)));
+      if (nl == nullptr) break;
+      c.newlines++;
+      p = nl + 1;
+      if (!Continuations) {
+        c.continued = c.continued || continuesAfter(begin, nl);
+        break;
+      }
+      if (!followContinuations || !continuesAfter(begin, nl)) break;
+    }
     if (nl == nullptr) break;
-    c.newlines++;
-    p = static_cast<const char*>(nl) + 1;
   }
   return c;
 }
 
 // Chunk boundaries: starts of lines near equal fractions of the buffer; chunk i is
-// [starts[i], starts[i+1]).
+// [starts[i], starts[i+1]). A boundary follows a '\n' without a continuation backslash before it,
+// so it starts a logical line whatever the line before it was.
 std::vector<const char*> splitAtLines(const char* begin, const char* end, size_t nChunks) {
   std::vector<const char*> starts(nChunks + 1, end);
   starts[0] = begin;
   size_t size = size_t(end - begin);
   for (size_t i = 1; i < nChunks; i++) {
-    const char* guess = std::max(begin + size / nChunks * i, starts[i - 1]);
-    const void* nl = std::memchr(guess, '\n', size_t(end - guess));
-    starts[i] = nl ? static_cast<const char*>(nl) + 1 : end;
+    const char* p = std::max(begin + size / nChunks * i, starts[i - 1]);
+    while (true) {
+      const char* nl = static_cast<const char*>(std::memchr(p, '\n', size_t(end - p)));
+      if (nl == nullptr) {
+        p = end;
+        break;
+      }
+      p = nl + 1;
+      if (!continuesAfter(begin, nl)) break;
+    }
+    starts[i] = p;
   }
   return starts;
 }
@@ -140,18 +181,22 @@ struct ChunkOutput {
   std::vector<size_t> uvIndices;
 };
 
+template <typename Scanner>
 class ChunkParser {
 public:
   // Writes positions and, in faceStart[f + 1], the degree of face f.
-  ChunkParser(TextScanner& scanner, const ChunkBase& base, const Totals& totals, FlatSoup& soup,
+  ChunkParser(Scanner& scanner, const ChunkBase& base, const Counts& counted, const Totals& totals, FlatSoup& soup,
               std::vector<Vector2>& uvs, ChunkOutput& output)
       : sc_(scanner), totals_(totals), soup_(soup), uvs_(uvs), out_(output), nV_(base.v), nVT_(base.vt),
-        nVN_(base.vn), nF_(base.f) {}
+        nVN_(base.vn), nF_(base.f), endV_(base.v + counted.v), endVT_(base.vt + counted.vt),
+        endF_(base.f + counted.f) {}
 
+  // Blank and comment lines end at their '\n'; a record's line may be continued (countChunk()).
   void run() {
     while (true) {
-      if (!sc_.atLineEnd(true)) parseRecord();
-      if (!sc_.nextLine()) break;
+      const bool record = !sc_.atLineEnd(true);
+      if (record) parseRecord();
+      if (!sc_.nextLine(record)) break;
     }
   }
 
@@ -159,13 +204,28 @@ private:
   void parseRecord() {
     std::string_view keyword = sc_.token();
     switch (classify(keyword)) {
-    case ObjRecord::Vertex: parseVertex(); break;
-    case ObjRecord::TexCoord: parseTexCoord(); break;
+    case ObjRecord::Vertex:
+      checkSlot(nV_, endV_);
+      parseVertex();
+      break;
+    case ObjRecord::TexCoord:
+      checkSlot(nVT_, endVT_);
+      parseTexCoord();
+      break;
     case ObjRecord::Normal: parseNormal(); break;
-    case ObjRecord::Face: parseFace(); break;
+    case ObjRecord::Face:
+      checkSlot(nF_, endF_);
+      parseFace();
+      break;
     case ObjRecord::Ignored: break;
     case ObjRecord::Unknown: sc_.fail("unknown OBJ record " + quoteToken(keyword));
     }
+  }
+
+  // The two passes share their line rules, so a chunk never parses more records than it counted;
+  // this check keeps a slip in those rules from writing into another chunk's slots.
+  void checkSlot(size_t next, size_t end) const {
+    if (next >= end) sc_.fail("internal error: the OBJ record counts of the two passes disagree");
   }
 
   // v x y z [w | r g b [a]]: extra numeric columns are allowed and ignored.
@@ -211,7 +271,7 @@ private:
       anyUV = anyUV || fields[1] != INVALID_IND;
     }
     const size_t degree = out_.corners.size() - first;
-    if (degree < 3) sc_.fail("face with " + std::to_string(degree) + " vertices (at least 3 are needed)");
+    if (degree < 3) sc_.fail("face with " + countOf(degree, "vertex", "vertices") + " (at least 3 are needed)");
     soup_.faceStart[nF_ + 1] = degree;
     if (anyUV) {
       out_.uvFaces.push_back(nF_);
@@ -222,7 +282,6 @@ private:
 
   // Splits "i[/[t][/[n]]]" and resolves each present field to a 0-based index.
   void splitFaceToken(std::string_view tok, size_t fields[3]) {
-    static const char* const names[3] = {"vertex", "texture coordinate", "normal"};
     const size_t readSoFar[3] = {nV_, nVT_, nVN_};
     const size_t totals[3] = {totals_.v, totals_.vt, totals_.vn};
     size_t field = 0;
@@ -233,7 +292,7 @@ private:
       while (fieldEnd != end && *fieldEnd != '/') fieldEnd++;
       const bool slash = fieldEnd != end;
       if (fieldEnd != p) {
-        fields[field] = resolveIndex(p, fieldEnd, readSoFar[field], totals[field], names[field], tok);
+        fields[field] = resolveIndex(p, fieldEnd, readSoFar[field], totals[field], field, tok);
       } else if (field == 0) {
         sc_.fail("face corner " + quoteToken(tok) + " has no vertex index");
       }
@@ -243,34 +302,49 @@ private:
     }
   }
 
-  size_t resolveIndex(const char* first, const char* last, size_t readSoFar, size_t total, const char* kind,
+  // Field 0, 1, 2 of a face corner: a vertex, texture coordinate or normal index. The checks stay
+  // here; the messages are built in indexError(), out of the hot path.
+  size_t resolveIndex(const char* first, const char* last, size_t readSoFar, size_t total, size_t field,
                       std::string_view tok) {
     long long idx;
-    if (!parseInteger(first, last, idx)) {
-      sc_.fail(std::string("invalid ") + kind + " index " + quoteToken(std::string_view(first, size_t(last - first))) +
-               " in face corner " + quoteToken(tok) + " (expected a non-zero integer)");
-    }
+    if (!parseInteger(first, last, idx)) indexError(first, last, 0, readSoFar, total, field, tok);
     if (idx > 0) {
-      if (static_cast<unsigned long long>(idx) > total) {
-        sc_.fail(std::string(kind) + " index " + std::to_string(idx) + " is out of range (the file has " +
-                 std::to_string(total) + " " + kind + (total == 1 ? "" : "s") + ")");
-      }
+      if (static_cast<unsigned long long>(idx) > total) indexError(first, last, idx, readSoFar, total, field, tok);
       return size_t(idx - 1);
     }
-    if (idx == 0) sc_.fail(std::string(kind) + " index 0 is invalid (OBJ indices start at 1)");
-    if (idx < -static_cast<long long>(readSoFar)) {
-      sc_.fail(std::string("relative ") + kind + " index " + std::to_string(idx) + " reaches before the first " +
-               kind + " (only " + std::to_string(readSoFar) + " read so far)");
+    if (idx == 0 || idx < -static_cast<long long>(readSoFar)) {
+      indexError(first, last, idx, readSoFar, total, field, tok);
     }
     return size_t(static_cast<long long>(readSoFar) + idx);
   }
 
-  TextScanner& sc_;
+  // The message for an index that resolveIndex() refused (idx is 0 when it did not parse).
+  [[noreturn]] void indexError(const char* first, const char* last, long long idx, size_t readSoFar, size_t total,
+                               size_t field, std::string_view tok) const {
+    static const char* const names[3] = {"vertex", "texture coordinate", "normal"};
+    static const char* const plurals[3] = {"vertices", "texture coordinates", "normals"};
+    const std::string kind = names[field];
+    long long parsed;
+    if (!parseInteger(first, last, parsed)) {
+      sc_.fail("invalid " + kind + " index " + quoteToken(std::string_view(first, size_t(last - first))) +
+               " in face corner " + quoteToken(tok) + " (expected a non-zero integer)");
+    }
+    if (idx > 0) {
+      sc_.fail(kind + " index " + std::to_string(idx) + " is out of range (the file has " +
+               countOf(total, names[field], plurals[field]) + ")");
+    }
+    if (idx == 0) sc_.fail(kind + " index 0 is invalid (OBJ indices start at 1)");
+    sc_.fail("relative " + kind + " index " + std::to_string(idx) + " reaches before the first " + kind + " (only " +
+             countOf(readSoFar, names[field], plurals[field]) + " read so far)");
+  }
+
+  Scanner& sc_;
   const Totals& totals_;
   FlatSoup& soup_;
   std::vector<Vector2>& uvs_;
   ChunkOutput& out_;
   size_t nV_, nVT_, nVN_, nF_;
+  const size_t endV_, endVT_, endF_;
   std::vector<size_t> cornerUVs_;
 };
 
@@ -306,17 +380,32 @@ void assembleUVs(const std::vector<ChunkOutput>& chunks, const std::vector<Vecto
 
 } // namespace
 
+bool isObjKeyword(std::string_view keyword) { return classify(keyword) != ObjRecord::Unknown; }
+
 void readObj(const char* data, size_t size, const std::string& source, FlatSoup& out) {
   out.clear();
   if (size == 0) throwFileError(source, "file is empty");
+  const size_t bom = utf8BomLength(data, size); // line 1 still starts after it
+  data += bom;
+  size -= bom;
 
   const size_t nChunks = chooseChunkCount(size);
   const std::vector<const char*> starts = splitAtLines(data, data + size, nChunks);
 
-  // Pass 1: count records per chunk.
+  // Pass 1: count records per chunk; again, with line continuations, if any line ends with one.
   std::vector<Counts> counts(nChunks);
 #pragma omp parallel for schedule(dynamic, 1) if (nChunks > 1)
-  for (long long c = 0; c < static_cast<long long>(nChunks); c++) counts[c] = countChunk(starts[c], starts[c + 1]);
+  for (long long c = 0; c < static_cast<long long>(nChunks); c++) {
+    counts[c] = countChunk<false>(starts[c], starts[c + 1]);
+  }
+  bool continued = false;
+  for (const Counts& c : counts) continued = continued || c.continued;
+  if (continued) {
+#pragma omp parallel for schedule(dynamic, 1) if (nChunks > 1)
+    for (long long c = 0; c < static_cast<long long>(nChunks); c++) {
+      counts[c] = countChunk<true>(starts[c], starts[c + 1]);
+    }
+  }
 
   std::vector<ChunkBase> bases(nChunks);
   for (size_t c = 1; c < nChunks; c++) {
@@ -339,8 +428,13 @@ void readObj(const char* data, size_t size, const std::string& source, FlatSoup&
 #pragma omp parallel for schedule(dynamic, 1) if (nChunks > 1)
   for (long long c = 0; c < static_cast<long long>(nChunks); c++) {
     try {
-      TextScanner scanner(starts[c], starts[c + 1], source, bases[c].line);
-      ChunkParser(scanner, bases[c], totals, out, uvs, chunks[c]).run();
+      if (continued) {
+        BasicTextScanner<true> scanner(starts[c], starts[c + 1], source, bases[c].line);
+        ChunkParser<BasicTextScanner<true>>(scanner, bases[c], counts[c], totals, out, uvs, chunks[c]).run();
+      } else {
+        TextScanner scanner(starts[c], starts[c + 1], source, bases[c].line);
+        ChunkParser<TextScanner>(scanner, bases[c], counts[c], totals, out, uvs, chunks[c]).run();
+      }
     } catch (...) {
       errors[c] = std::current_exception();
     }

@@ -3,10 +3,12 @@
 // (see utilities/dependent_quantity.h) and the index quantities, dense 0-based numberings of the
 // mesh elements that sparse operators use for their rows and columns.
 //
-// Cache semantics: requireQ() counts a user and computes Q if needed; unrequireQ() below zero
-// throws std::logic_error; refreshQuantities() marks every quantity stale and recomputes the
-// required ones (call it after editing positions or lengths); purgeQuantities() frees every
-// computed quantity nobody requires.
+// Cache semantics: requireQ() counts a user and computes Q if needed; a requireQ() that throws
+// leaves Q's count and buffer as they were. unrequireQ() below zero throws std::logic_error.
+// refreshQuantities() marks every quantity stale and recomputes the required ones (call it after
+// editing positions or lengths); if some throw, it still recomputes all the others, then rethrows
+// the first error in declaration order. purgeQuantities() frees every computed quantity nobody
+// requires.
 
 #include "geometrycentral/surface/surface_mesh.h"
 #include "geometrycentral/utilities/dependent_quantity.h"
