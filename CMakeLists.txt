@@ -88,6 +88,7 @@ if(MESHQ_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+add_subdirectory(python) # the Python package: MESHQ_BUILD_PYTHON=AUTO/ON/OFF, see python/CMakeLists.txt
 if(MESHQ_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
