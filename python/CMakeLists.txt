@@ -38,7 +38,7 @@ message(STATUS "meshq Python package: building meshq._meshq for ${Python_EXECUTA
 
 set(MESHQ_PYTHON_PACKAGE_DIR ${CMAKE_CURRENT_BINARY_DIR}/meshq)
 file(GLOB MESHQ_PYTHON_BINDING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-pybind11_add_module(meshq_python MODULE ${MESHQ_PYTHON_BINDING_SOURCES})
+pybind11_add_module(meshq_python MODULE NO_EXTRAS ${MESHQ_PYTHON_BINDING_SOURCES})
 set_target_properties(meshq_python PROPERTIES OUTPUT_NAME _meshq LIBRARY_OUTPUT_DIRECTORY ${MESHQ_PYTHON_PACKAGE_DIR})
 target_link_libraries(meshq_python PRIVATE meshq)
 target_compile_options(meshq_python PRIVATE -Wall -Wextra)

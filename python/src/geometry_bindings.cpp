@@ -229,7 +229,8 @@ std::vector<QuantityRow>& quantityRows() {
 
 // The value of one quantity: requires it on first access (GIL released), then reads the cache.
 template <typename Interface, typename Member>
-py::object readQuantity(py::object self, const std::string& requireKey, void (Interface::*require)(),
+py::object readQuantity(py::object self, const std::string& name, const std::string& requireKey,
+                        void (Interface::*require)(),
                         void (Interface::*unrequire)(), Member Interface::*member) {
   GeometryHandle& handle = self.cast<GeometryHandle&>();
   Interface* geometry = dynamic_cast<Interface*>(handle.geometry.get());
@@ -240,8 +241,14 @@ py::object readQuantity(py::object self, const std::string& requireKey, void (In
       applyPythonThreadCount();
       try {
         (geometry->*require)();
-      } catch (...) {
+      } catch (const std::runtime_error& error) {
         (geometry->*unrequire)(); // require() counted the user before the compute threw
+        // A group's compute names the group ("DECOperators: faces must be triangular ..."): name the member too.
+        std::string message = error.what();
+        if (message.compare(0, name.size() + 1, name + ":") != 0) message = name + ": " + message;
+        throw std::runtime_error(message);
+      } catch (...) {
+        (geometry->*unrequire)();
         throw;
       }
     }
@@ -284,8 +291,8 @@ void addRow(const char* kind, const char* cppType, const char* name, const char*
   row.requireKey = requireKey;
   row.trianglesOnly = trianglesOnly;
   row.cornerCopy = isCornerData(tag);
-  row.get = [requireKey, require, unrequire, member](py::object self) {
-    return readQuantity(self, requireKey, require, unrequire, member);
+  row.get = [name = row.name, requireKey, require, unrequire, member](py::object self) {
+    return readQuantity(self, name, requireKey, require, unrequire, member);
   };
   releasers()[requireKey] = [requireKey, unrequire](GeometryHandle& handle) {
     releaseQuantity(handle, requireKey, unrequire);

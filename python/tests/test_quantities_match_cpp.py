@@ -40,7 +40,11 @@ def check_matrix(matrix, path, name):
     assert np.array_equal(matrix.indices, rows), f"{name}: row indices differ"
     assert np.array_equal(stored_cols, cols), f"{name}: column structure differs"
     assert matrix.data.dtype == values.dtype, name
-    assert matrix.data.tobytes() == values.tobytes(), f"{name}: values differ"
+    # Bit for bit, except that the text format writes every NaN as "nan" (losing its sign bit).
+    got, expected = matrix.data.view(np.float64), values.view(np.float64)
+    nan = np.isnan(expected)
+    assert np.array_equal(np.isnan(got), nan), f"{name}: NaN entries differ"
+    assert got[~nan].tobytes() == expected[~nan].tobytes(), f"{name}: values differ"
 
 
 def compare_all(cli, path, manifold, tmp_path):
