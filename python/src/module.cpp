@@ -9,6 +9,7 @@
 
 #include <atomic>
 #include <cerrno>
+#include <cstring>
 #include <stdexcept>
 #include <sys/stat.h>
 
@@ -35,11 +36,17 @@ void applyPythonThreadCount() { geometrycentral::setNumThreads(gThreadCount.load
 int pythonThreadCount() { return gThreadCount.load(); }
 void setPythonThreadCount(int n) { gThreadCount.store(n > 0 ? n : 0); }
 
-// The readers throw std::runtime_error "<file>: cannot open file: <strerror>" when the file cannot be
-// opened, and "<file>, line N: ..." / "<file>, byte offset N: ..." / "<file>: ..." for bad contents.
+// The readers (src/io/io_common.cpp) throw std::runtime_error "<file>: file not found", "<file>: is a
+// directory, not a mesh file", "<file>: cannot open file: <strerror>", "<file>: read error: ..." when
+// the file cannot be read, and "<file>, line N: ..." / "<file>, byte offset N: ..." / "<file>: ..." for
+// bad contents (ValueError).
 void raiseReadError(const std::string& path, const std::exception& error) {
   const std::string message = error.what();
-  if (message.find("cannot open file") != std::string::npos) {
+  const std::string prefix = path + ": ";
+  auto says = [&](const char* what) { return message.compare(0, prefix.size() + std::strlen(what), prefix + what) == 0; };
+  if (says("file not found")) raise(PyExc_FileNotFoundError, message);
+  if (says("is a directory")) raise(PyExc_IsADirectoryError, message);
+  if (says("cannot open file") || says("read error")) {
     raise(pathExists(path) ? PyExc_OSError : PyExc_FileNotFoundError, message);
   }
   raise(PyExc_ValueError, message);
