@@ -23,7 +23,10 @@ from ._meshq import (  # noqa: F401  (re-exported)
 )
 from . import _meshq
 
+INVALID_IND = int(_np.iinfo(_np.uint64).max)  # index quantities hold it where C++ holds INVALID_IND
+
 __all__ = [
+    "INVALID_IND",
     "EdgeLengthGeometry",
     "IntrinsicGeometry",
     "Mesh",
