@@ -29,21 +29,24 @@ def eigenpairs(geometry, count):
     return values[order], vectors[:, order]
 
 
-def draw(mesh, geometry, function, path, title):
+def draw(mesh, geometry, function, path, title, up="y"):
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
-    p = np.asarray(geometry.vertex_positions)
+    # A rotation taking the mesh's up axis to matplotlib's z.
+    rotate = {"x": lambda q: q[:, [1, 2, 0]], "y": lambda q: np.stack([q[:, 0], -q[:, 2], q[:, 1]], 1),
+              "z": lambda q: q}[up]
+    p = rotate(np.asarray(geometry.vertex_positions))
     offsets, indices = mesh.face_offsets, mesh.face_vertex_indices
     polygons = [p[indices[offsets[f]:offsets[f + 1]]] for f in range(mesh.n_faces)]
     face_values = np.array([function[indices[offsets[f]:offsets[f + 1]]].mean() for f in range(mesh.n_faces)])
     limit = np.abs(face_values).max() or 1.0
     colours = plt.get_cmap("coolwarm")((face_values / limit + 1) / 2)
     # Light the faces by their normals so the shape reads.
-    shade = 0.55 + 0.45 * np.clip(geometry.face_normals @ np.array([0.3, 0.5, 0.8]) / np.linalg.norm([0.3, 0.5, 0.8]),
+    shade = 0.55 + 0.45 * np.clip(rotate(geometry.face_normals) @ np.array([0.3, 0.5, 0.8]) / np.linalg.norm([0.3, 0.5, 0.8]),
                                   0, 1)
     colours[:, :3] *= shade[:, None]
     figure = plt.figure(figsize=(6, 6))
@@ -65,6 +68,7 @@ def main(argv=None):
     parser.add_argument("--count", type=int, default=50, help="number of eigenpairs (default 50)")
     parser.add_argument("--draw", type=int, default=10, help="index of the eigenfunction to draw (default 10)")
     parser.add_argument("--output", default="eigenfunction.png", help="picture file (default eigenfunction.png)")
+    parser.add_argument("--up", choices="xyz", default="y", help="the mesh's up axis (default y, as spot's)")
     args = parser.parse_args(argv)
     if not 0 <= args.draw < args.count:
         parser.error(f"--draw must be in [0, {args.count})")
@@ -72,7 +76,8 @@ def main(argv=None):
     values, vectors = eigenpairs(geometry, args.count)
     print(f"{args.mesh}: {mesh.n_vertices} vertices; first eigenvalues " +
           ", ".join(f"{v:.6g}" for v in values[:8]) + ", ...")
-    draw(mesh, geometry, vectors[:, args.draw], args.output, f"eigenfunction {args.draw}, lambda = {values[args.draw]:.4g}")
+    title = f"eigenfunction {args.draw}, lambda = {values[args.draw]:.4g}"
+    draw(mesh, geometry, vectors[:, args.draw], args.output, title, args.up)
     print(f"wrote {args.output}")
     return values, vectors
 
