@@ -170,7 +170,8 @@ def main(argv=None):
     print(f"{'case':<18} {'NumPy [ms]':>11} {'meshq [ms]':>11} {'speed-up':>9} {'max rel. diff':>14}")
     results = compare_baselines(args.mesh, args.repeat)
     for label, numpy_time, meshq_time, diff in results:
-        print(f"{label:<18} {1e3 * numpy_time:11.2f} {1e3 * meshq_time:11.2f} {numpy_time / meshq_time:8.1f}x {diff:14.2e}")
+        print(f"{label:<18} {1e3 * numpy_time:11.2f} {1e3 * meshq_time:11.2f} {numpy_time / meshq_time:8.1f}x "
+              f"{diff:14.2e}")
     first, second, count = everything_overhead(args.mesh)
     print(f"require everything ({count} quantities, default threads): first access {1e3 * first:.1f} ms, "
           f"Python layer alone (second pass) {1e3 * second:.2f} ms = {100 * second / first:.2f} % "

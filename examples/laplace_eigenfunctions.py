@@ -46,8 +46,8 @@ def draw(mesh, geometry, function, path, title, up="y"):
     limit = np.abs(face_values).max() or 1.0
     colours = plt.get_cmap("coolwarm")((face_values / limit + 1) / 2)
     # Light the faces by their normals so the shape reads.
-    shade = 0.55 + 0.45 * np.clip(rotate(geometry.face_normals) @ np.array([0.3, 0.5, 0.8]) / np.linalg.norm([0.3, 0.5, 0.8]),
-                                  0, 1)
+    light = np.array([0.3, 0.5, 0.8]) / np.linalg.norm([0.3, 0.5, 0.8])
+    shade = 0.55 + 0.45 * np.clip(rotate(geometry.face_normals) @ light, 0, 1)
     colours[:, :3] *= shade[:, None]
     figure = plt.figure(figsize=(6, 6))
     axes = figure.add_subplot(projection="3d")

@@ -8,7 +8,8 @@
 # interpreter is /usr/bin/python3 when it exists (Debian's, which has NumPy; another python3 may come
 # first on PATH); set Python_EXECUTABLE to use another.
 
-set(MESHQ_BUILD_PYTHON AUTO CACHE STRING "Build the Python package meshq: AUTO (when pybind11 and NumPy are found), ON, OFF")
+set(MESHQ_BUILD_PYTHON AUTO CACHE STRING
+    "Build the Python package meshq: AUTO (when pybind11 and NumPy are found), ON, OFF")
 set_property(CACHE MESHQ_BUILD_PYTHON PROPERTY STRINGS AUTO ON OFF)
 if(MESHQ_BUILD_PYTHON STREQUAL "OFF")
   return()
@@ -46,11 +47,11 @@ file(GLOB MESHQ_PYTHON_BINDING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_
 pybind11_add_module(meshq_python MODULE NO_EXTRAS ${MESHQ_PYTHON_BINDING_SOURCES})
 set_target_properties(meshq_python PROPERTIES OUTPUT_NAME _meshq LIBRARY_OUTPUT_DIRECTORY ${MESHQ_PYTHON_PACKAGE_DIR})
 target_link_libraries(meshq_python PRIVATE meshq)
-target_compile_options(meshq_python PRIVATE -Wall -Wextra)
+target_compile_options(meshq_python PRIVATE -Wall -Wextra -Wshadow -Wpedantic)
 
 # The pure-Python files next to the extension, copied at build time.
-file(GLOB MESHQ_PYTHON_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/meshq/*.py ${CMAKE_CURRENT_SOURCE_DIR}/meshq/*.pyi
-     ${CMAKE_CURRENT_SOURCE_DIR}/meshq/py.typed)
+file(GLOB MESHQ_PYTHON_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/meshq/*.py
+     ${CMAKE_CURRENT_SOURCE_DIR}/meshq/*.pyi ${CMAKE_CURRENT_SOURCE_DIR}/meshq/py.typed)
 foreach(file ${MESHQ_PYTHON_FILES})
   get_filename_component(name ${file} NAME)
   add_custom_command(TARGET meshq_python POST_BUILD

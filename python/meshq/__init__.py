@@ -90,7 +90,8 @@ def _face_lists(faces):
     if isinstance(faces, _np.ndarray):
         array = _integer_array(faces, "faces")
         if array.ndim != 2:
-            raise ValueError(f"faces: expected an (m, k) integer array or a list of index lists, got shape {array.shape}")
+            raise ValueError(
+                f"faces: expected an (m, k) integer array or a list of index lists, got shape {array.shape}")
         m, k = array.shape
         offsets = _np.arange(0, m * k + 1, k, dtype=_np.int64) if k > 0 else _np.zeros(m + 1, _np.int64)
         return offsets, _np.ascontiguousarray(array).reshape(-1)
@@ -132,7 +133,8 @@ def _check_faces(offsets, indices, n_vertices):
 
 def _vertex_array(vertices):
     array = _np.asarray(vertices)
-    if array.dtype == object or not (_np.issubdtype(array.dtype, _np.floating) or _np.issubdtype(array.dtype, _np.integer)):
+    real = _np.issubdtype(array.dtype, _np.floating) or _np.issubdtype(array.dtype, _np.integer)
+    if array.dtype == object or not real:
         raise TypeError(f"vertices: expected real coordinates, got dtype {array.dtype}")
     if array.ndim != 2 or array.shape[1] != 3:
         raise ValueError(f"vertices: expected shape (n, 3), got {array.shape}")

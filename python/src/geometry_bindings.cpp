@@ -19,6 +19,7 @@
 #include <Eigen/SparseCore>
 
 #include <array>
+#include <cmath>
 #include <complex>
 #include <cstring>
 #include <functional>
@@ -60,7 +61,7 @@ py::object ownerOf(py::object self, GeometryHandle& handle, const void* member,
   return object;
 }
 
-// ---- Per-element value layout: NumPy dtype, trailing shape, and the element's strides.
+// ---- Per-element value layout: the NumPy dtype and the shape of one element's value.
 template <typename T>
 struct ValueLayout;
 template <>
@@ -196,9 +197,13 @@ std::string pythonTypeOf(const Eigen::SparseMatrix<std::complex<double>>*) {
 std::string pythonTypeOf(const double*) { return "float"; }
 
 template <typename E, typename T>
-bool isCornerData(const MeshData<E, T>*) { return std::is_same<E, Corner>::value; }
+bool isCornerData(const MeshData<E, T>*) {
+  return std::is_same<E, Corner>::value;
+}
 template <typename M>
-bool isCornerData(const M*) { return false; }
+bool isCornerData(const M*) {
+  return false;
+}
 
 // "vertexGaussianCurvatures" -> "vertex_gaussian_curvatures", "hodge0Inverse" -> "hodge0_inverse".
 std::string snakeCase(const std::string& name) {
@@ -230,8 +235,7 @@ std::vector<QuantityRow>& quantityRows() {
 // The value of one quantity: requires it on first access (GIL released), then reads the cache.
 template <typename Interface, typename Member>
 py::object readQuantity(py::object self, const std::string& name, const std::string& requireKey,
-                        void (Interface::*require)(),
-                        void (Interface::*unrequire)(), Member Interface::*member) {
+                        void (Interface::*require)(), void (Interface::*unrequire)(), Member Interface::*member) {
   GeometryHandle& handle = self.cast<GeometryHandle&>();
   Interface* geometry = dynamic_cast<Interface*>(handle.geometry.get());
   if (geometry == nullptr) throw py::type_error("this geometry has no quantity '" + requireKey + "'");
@@ -318,12 +322,11 @@ enum class GroupId {
 #define MESHQ_PY_REQUIRE_PolygonDECOperators(I, Name)                                                                  \
   "PolygonDECOperators", &I::requirePolygonDECOperators, &I::unrequirePolygonDECOperators
 #define MESHQ_PY_ROW(I, geometryClass, Kind, Type, name, Name, Group, Domain, definition)                              \
-  addRow<I>(#Kind, #Type, #name, kGroupTitles[int(GroupId::Group)], MESHQ_TRIANGLES_ONLY_##Domain, definition,        \
+  addRow<I>(#Kind, #Type, #name, kGroupTitles[int(GroupId::Group)], MESHQ_TRIANGLES_ONLY_##Domain, definition,         \
             geometryClass, MESHQ_PY_REQUIRE_##Kind(I, Name), &I::name);
 #define MESHQ_PY_BASE_ROW(...) MESHQ_PY_ROW(gcs::BaseGeometryInterface, "IntrinsicGeometry", __VA_ARGS__)
 #define MESHQ_PY_INTRINSIC_ROW(...) MESHQ_PY_ROW(gcs::IntrinsicGeometryInterface, "IntrinsicGeometry", __VA_ARGS__)
-#define MESHQ_PY_EXTRINSIC_ROW(...)                                                                                    \
-  MESHQ_PY_ROW(gcs::ExtrinsicGeometryInterface, "VertexPositionGeometry", __VA_ARGS__)
+#define MESHQ_PY_EXTRINSIC_ROW(...) MESHQ_PY_ROW(gcs::ExtrinsicGeometryInterface, "VertexPositionGeometry", __VA_ARGS__)
 #define MESHQ_PY_EMBEDDED_ROW(...) MESHQ_PY_ROW(gcs::EmbeddedGeometryInterface, "VertexPositionGeometry", __VA_ARGS__)
 
 void buildQuantityRows() {
@@ -427,7 +430,7 @@ std::shared_ptr<GeometryHandle> adoptVertexPositionGeometry(std::shared_ptr<Mesh
 namespace {
 
 std::shared_ptr<EdgeLengthGeometryHandle> makeEdgeLengthGeometry(std::shared_ptr<MeshHandle> mesh,
-                                                                  py::array_t<double, py::array::c_style> lengths) {
+                                                                 py::array_t<double, py::array::c_style> lengths) {
   auto handle = std::make_shared<EdgeLengthGeometryHandle>();
   handle->mesh = std::move(mesh);
   checkLengths(*handle, lengths);
@@ -472,10 +475,11 @@ void bindGeometry(py::module_& m) {
       "The quantities computable from edge lengths (base of VertexPositionGeometry and EdgeLengthGeometry).\n\n"
       "Each quantity is an attribute computed on first access and kept required for the geometry's life\n"
       "(unrequire(name) releases it); arrays are read-only views of the cache.");
-  base.def_property_readonly("mesh", [](GeometryHandle& handle) { return handle.mesh; }, "the mesh this geometry is on");
+  base.def_property_readonly(
+      "mesh", [](GeometryHandle& handle) { return handle.mesh; }, "the mesh this geometry is on");
   base.def(
-      "quantity", [](py::object self, const std::string& name) { return quantityByName(self, name); },
-      py::arg("name"), "The quantity of C++ member name `name` (e.g. \"vertexGaussianCurvatures\"), as its attribute.");
+      "quantity", [](py::object self, const std::string& name) { return quantityByName(self, name); }, py::arg("name"),
+      "The quantity of C++ member name `name` (e.g. \"vertexGaussianCurvatures\"), as its attribute.");
   base.def("unrequire", &unrequireByName, py::arg("name"),
            "Releases Python's requirement of quantity `name` (C++ name); purge_quantities() may then free it.");
   base.def(
@@ -498,15 +502,20 @@ void bindGeometry(py::module_& m) {
       "Frees every quantity nobody requires (purgeQuantities()). Arrays taken before stay valid.");
   base.def_property_readonly(
       "required_quantities",
-      [](GeometryHandle& handle) { return std::vector<std::string>(handle.requiredByPython.begin(), handle.requiredByPython.end()); },
+      [](GeometryHandle& handle) {
+        return std::vector<std::string>(handle.requiredByPython.begin(), handle.requiredByPython.end());
+      },
       "the require keys Python holds (quantity names; DECOperators / PolygonDECOperators for those groups)");
 
-  auto positions = py::class_<VertexPositionGeometryHandle, GeometryHandle, std::shared_ptr<VertexPositionGeometryHandle>>(
-      m, "VertexPositionGeometry", "A surface given by vertex positions in R^3: every quantity.");
-  positions.def(py::init([](std::shared_ptr<MeshHandle> mesh, py::array_t<double, py::array::c_style | py::array::forcecast> vertices) {
-                  return std::static_pointer_cast<VertexPositionGeometryHandle>(makeVertexPositionGeometry(mesh, vertices));
-                }),
-                py::arg("mesh"), py::arg("vertices"), "A geometry on `mesh` with vertex positions (nV, 3) in index order.");
+  auto positions =
+      py::class_<VertexPositionGeometryHandle, GeometryHandle, std::shared_ptr<VertexPositionGeometryHandle>>(
+          m, "VertexPositionGeometry", "A surface given by vertex positions in R^3: every quantity.");
+  positions.def(
+      py::init([](std::shared_ptr<MeshHandle> mesh,
+                  py::array_t<double, py::array::c_style | py::array::forcecast> vertices) {
+        return std::static_pointer_cast<VertexPositionGeometryHandle>(makeVertexPositionGeometry(mesh, vertices));
+      }),
+      py::arg("mesh"), py::arg("vertices"), "A geometry on `mesh` with vertex positions (nV, 3) in index order.");
   positions.def_property_readonly(
       "input_vertex_positions",
       [](py::object self) {
@@ -556,8 +565,8 @@ void bindGeometry(py::module_& m) {
   for (const QuantityRow& row : quantityRows()) {
     py::object cls = row.geometryClass == "IntrinsicGeometry" ? py::object(base) : py::object(positions);
     auto getter = py::cpp_function(row.get);
-    cls.attr(row.snake.c_str()) = py::module_::import("builtins").attr("property")(getter, py::none(), py::none(),
-                                                                                    docstringOf(row));
+    cls.attr(row.snake.c_str()) =
+        py::module_::import("builtins").attr("property")(getter, py::none(), py::none(), docstringOf(row));
   }
 
   m.def(

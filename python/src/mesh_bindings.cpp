@@ -73,25 +73,29 @@ void bindMesh(py::module_& m) {
       "A surface mesh: a general SurfaceMesh, or a ManifoldSurfaceMesh when built with manifold=True.\n\n"
       "Element arrays are in the mesh's index order, the row order of every quantity. Halfedges include a\n"
       "manifold mesh's exterior (boundary) halfedges; corners are the interior halfedges.");
-  mesh.def_property_readonly("is_manifold_mesh", [](MeshHandle& h) { return h.manifold; },
-                             "True for a ManifoldSurfaceMesh (read or built with manifold=True)");
+  mesh.def_property_readonly(
+      "is_manifold_mesh", [](MeshHandle& h) { return h.manifold; },
+      "True for a ManifoldSurfaceMesh (read or built with manifold=True)");
   mesh.def_property_readonly("n_vertices", [](MeshHandle& h) { return h.mesh->nVertices(); });
   mesh.def_property_readonly("n_edges", [](MeshHandle& h) { return h.mesh->nEdges(); });
   mesh.def_property_readonly("n_faces", [](MeshHandle& h) { return h.mesh->nFaces(); });
-  mesh.def_property_readonly("n_halfedges", [](MeshHandle& h) { return h.mesh->nHalfedges(); },
-                             "2E on a manifold mesh (exterior halfedges included), the sum of face degrees otherwise");
+  mesh.def_property_readonly(
+      "n_halfedges", [](MeshHandle& h) { return h.mesh->nHalfedges(); },
+      "2E on a manifold mesh (exterior halfedges included), the sum of face degrees otherwise");
   mesh.def_property_readonly("n_interior_halfedges", [](MeshHandle& h) { return h.mesh->nInteriorHalfedges(); });
   mesh.def_property_readonly("n_exterior_halfedges", [](MeshHandle& h) { return h.mesh->nExteriorHalfedges(); });
   mesh.def_property_readonly("n_corners", [](MeshHandle& h) { return h.mesh->nCorners(); });
-  mesh.def_property_readonly("n_boundary_loops", [](MeshHandle& h) { return h.mesh->nBoundaryLoops(); },
-                             "boundary loops of a manifold mesh (0 on general meshes)");
+  mesh.def_property_readonly(
+      "n_boundary_loops", [](MeshHandle& h) { return h.mesh->nBoundaryLoops(); },
+      "boundary loops of a manifold mesh (0 on general meshes)");
   mesh.def_property_readonly("n_interior_vertices", [](MeshHandle& h) { return h.mesh->nInteriorVertices(); });
   mesh.def_property_readonly("n_connected_components", [](MeshHandle& h) { return h.mesh->nConnectedComponents(); });
   mesh.def_property_readonly("euler_characteristic", [](MeshHandle& h) { return h.mesh->eulerCharacteristic(); });
   mesh.def_property_readonly("genus", [](MeshHandle& h) { return h.mesh->genus(); });
   mesh.def("has_boundary", [](MeshHandle& h) { return h.mesh->hasBoundary(); });
   mesh.def("is_triangular", [](MeshHandle& h) { return h.mesh->isTriangular(); });
-  mesh.def("is_manifold", [](MeshHandle& h) { return h.mesh->isManifold(); }, "edge- and vertex-manifold");
+  mesh.def(
+      "is_manifold", [](MeshHandle& h) { return h.mesh->isManifold(); }, "edge- and vertex-manifold");
   mesh.def("is_edge_manifold", [](MeshHandle& h) { return h.mesh->isEdgeManifold(); });
   mesh.def("is_oriented", [](MeshHandle& h) { return h.mesh->isOriented(); });
 

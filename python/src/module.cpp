@@ -43,7 +43,9 @@ void setPythonThreadCount(int n) { gThreadCount.store(n > 0 ? n : 0); }
 void raiseReadError(const std::string& path, const std::exception& error) {
   const std::string message = error.what();
   const std::string prefix = path + ": ";
-  auto says = [&](const char* what) { return message.compare(0, prefix.size() + std::strlen(what), prefix + what) == 0; };
+  auto says = [&](const char* what) {
+    return message.compare(0, prefix.size() + std::strlen(what), prefix + what) == 0;
+  };
   if (says("file not found")) raise(PyExc_FileNotFoundError, message);
   if (says("is a directory")) raise(PyExc_IsADirectoryError, message);
   if (says("cannot open file") || says("read error")) {

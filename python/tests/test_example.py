@@ -24,7 +24,8 @@ def uv_sphere(n_lat=30, n_lon=60):
     for i in range(1, n_lat):
         theta = np.pi * i / n_lat
         phi = 2 * np.pi * np.arange(n_lon) / n_lon
-        rings.append(np.stack([np.sin(theta) * np.cos(phi), np.sin(theta) * np.sin(phi), np.full(n_lon, np.cos(theta))], 1))
+        rings.append(np.stack([np.sin(theta) * np.cos(phi), np.sin(theta) * np.sin(phi),
+                               np.full(n_lon, np.cos(theta))], 1))
     vertices = np.concatenate([[[0, 0, 1]], *rings, [[0, 0, -1]]])
     ring = lambda i, j: 1 + i * n_lon + (j % n_lon)  # noqa: E731
     south = len(vertices) - 1
@@ -52,6 +53,7 @@ def test_example_draws_spot(tmp_path):
     pytest.importorskip("matplotlib", reason="skipped: matplotlib (Debian python3-matplotlib) is not installed")
     example = load_example()
     output = tmp_path / "spot.png"
-    values, vectors = example.main([str(shared_mesh("spot.obj")), "--count", "50", "--draw", "10", "--output", str(output)])
+    arguments = [str(shared_mesh("spot.obj")), "--count", "50", "--draw", "10", "--output", str(output)]
+    values, vectors = example.main(arguments)
     assert values.shape == (50,) and np.all(np.diff(values) >= -1e-9) and abs(values[0]) < 1e-8
     assert output.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and output.stat().st_size > 10000

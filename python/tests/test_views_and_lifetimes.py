@@ -165,7 +165,8 @@ def test_edge_length_geometry_equals_the_embedded_intrinsic_quantities():
     intrinsic = meshq.EdgeLengthGeometry(mesh, embedded.edge_lengths)
     assert np.shares_memory(intrinsic.edge_lengths, intrinsic.input_edge_lengths)
     for attribute in ["face_areas", "corner_angles", "vertex_gaussian_curvatures", "edge_cotan_weights"]:
-        assert np.allclose(getattr(intrinsic, attribute), getattr(embedded, attribute), rtol=1e-9, atol=1e-12), attribute
+        a, b = getattr(intrinsic, attribute), getattr(embedded, attribute)
+        assert np.allclose(a, b, rtol=1e-9, atol=1e-12), attribute
     assert abs(intrinsic.cotan_laplacian - embedded.cotan_laplacian).max() < 1e-9
     # Gauss-Bonnet on the torus: total curvature 2 pi chi = 0.
     assert abs(intrinsic.vertex_gaussian_curvatures.sum()) < 1e-10
