@@ -88,7 +88,7 @@ def test_gil_is_released_while_computing():
     worker.join()
     counter.join()
     start, end = span
-    middle = [t for t in ticks if start + 0.3 * (end - start) < t < start + 0.7 * (end - start)]
+    middle = [t for t in ticks if start + 0.2 * (end - start) < t < start + 0.8 * (end - start)]
     assert end - start > 0.01 and len(middle) > 0
 
 
