@@ -1,9 +1,8 @@
 cmake_minimum_required(VERSION 3.16)
 project(meshq VERSION 0.1.0 LANGUAGES CXX)
 
-# Users include headers as C++17; the library itself is built the same way.
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
+# The C++ standard is a usage requirement of meshq::meshq (target_compile_features below), so
+# consumers of the installed package get C++17 without setting it. Standard C++, no GNU dialect.
 set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -13,6 +12,14 @@ option(MESHQ_BUILD_TESTS "Build the test suite" ON)
 option(MESHQ_BUILD_BENCHMARKS "Build the benchmark suite (needs Google Benchmark)" OFF)
 option(MESHQ_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 option(MESHQ_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(MESHQ_WERROR "Treat compiler warnings as errors in meshq's own targets" OFF)
+
+# The warnings every target of this project (library, CLI, tests, examples, benchmarks, fuzzers)
+# compiles with; GCC and clang both accept them. Applied per target, never to consumers.
+set(MESHQ_WARNING_FLAGS -Wall -Wextra -Wshadow -Wpedantic $<$<BOOL:${MESHQ_WERROR}>:-Werror>)
+function(meshq_target_warnings target)
+  target_compile_options(${target} PRIVATE ${MESHQ_WARNING_FLAGS})
+endfunction()
 
 if(MESHQ_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -31,6 +38,7 @@ add_library(meshq::meshq ALIAS meshq)
 target_include_directories(meshq
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_compile_features(meshq PUBLIC cxx_std_17)
 target_link_libraries(meshq PUBLIC Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX)
 # glibc's vector math library (libmvec, part of libc6-dev on x86-64) evaluates atan2, atan, sin and
 # cos several lanes at a time: src/utilities/vector_math.h. Without it the scalar functions are used.
@@ -48,7 +56,8 @@ if(MESHQ_HAVE_LIBMVEC)
 endif()
 # -fno-math-errno: meshq never reads errno, and without it GCC cannot vectorise a loop that calls
 # sqrt (it must keep the scalar call that sets errno); the results are the same, IEEE sqrt either way.
-target_compile_options(meshq PRIVATE -Wall -Wextra -fno-math-errno)
+target_compile_options(meshq PRIVATE -fno-math-errno)
+meshq_target_warnings(meshq)
 set_target_properties(meshq PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # ---- Command-line tool and examples.
@@ -65,7 +74,7 @@ if(MESHQ_CLI_SOURCES)
   # src/ for the IO module's internal writers (io/mesh_formats.h, io/output_buffer.h).
   target_include_directories(meshq_cli PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_compile_definitions(meshq_cli PRIVATE MESHQ_VERSION="${PROJECT_VERSION}")
-  target_compile_options(meshq_cli PRIVATE -Wall -Wextra)
+  meshq_target_warnings(meshq_cli)
   target_link_libraries(meshq_cli PRIVATE meshq CLI11::CLI11 PNG::PNG nlohmann_json::nlohmann_json Threads::Threads)
   install(TARGETS meshq_cli RUNTIME DESTINATION bin)
 endif()

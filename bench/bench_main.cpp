@@ -46,20 +46,20 @@ void parseOwnOptions(int& argc, char** argv) {
       size_t n = std::strlen(option);
       return arg.compare(0, n, option) == 0 ? argv[i] + n : nullptr;
     };
-    if (const char* v = value("--meshes=")) {
-      s.meshes = splitCommas(v);
-    } else if (const char* v = value("--iterations=")) {
-      s.iterations = std::atoi(v);
-    } else if (const char* v = value("--min-time=")) {
-      s.minTime = std::atof(v);
-    } else if (const char* v = value("--threads=")) {
-      s.threads = std::atoi(v);
+    if (const char* meshes = value("--meshes=")) {
+      s.meshes = splitCommas(meshes);
+    } else if (const char* iterations = value("--iterations=")) {
+      s.iterations = std::atoi(iterations);
+    } else if (const char* minTime = value("--min-time=")) {
+      s.minTime = std::atof(minTime);
+    } else if (const char* threads = value("--threads=")) {
+      s.threads = std::atoi(threads);
     } else if (arg == "--no-bare") {
       s.bareBaselines = false;
-    } else if (const char* v = value("--generated-mesh-dir=")) {
-      s.generatedMeshDir = v;
-    } else if (const char* v = value("--shared-mesh-dir=")) {
-      s.sharedMeshDir = v;
+    } else if (const char* generated = value("--generated-mesh-dir=")) {
+      s.generatedMeshDir = generated;
+    } else if (const char* shared = value("--shared-mesh-dir=")) {
+      s.sharedMeshDir = shared;
     } else {
       argv[kept++] = argv[i];
     }

@@ -6,6 +6,7 @@ file(GLOB MESHQ_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_tes
 add_executable(meshq_tests ${MESHQ_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/test_support.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/reference_dump.cpp)
 target_link_libraries(meshq_tests PRIVATE meshq GTest::gtest GTest::gtest_main)
+meshq_target_warnings(meshq_tests)
 target_include_directories(meshq_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
 # Real meshes live beside the repository; tests that need them skip when they are absent.
 target_compile_definitions(meshq_tests PRIVATE

@@ -17,7 +17,7 @@ class RangeIteratorBase {
   using ParentMeshT = typename F::ParentMeshT;
 
 public:
-  RangeIteratorBase(ParentMeshT* mesh_, size_t iStart, size_t iEnd) : mesh(mesh_), iCurr(iStart), iEnd(iEnd) {
+  RangeIteratorBase(ParentMeshT* mesh_, size_t iStart_, size_t iEnd_) : mesh(mesh_), iCurr(iStart_), iEnd(iEnd_) {
     skipDead();
   }
   RangeIteratorBase& operator++() {

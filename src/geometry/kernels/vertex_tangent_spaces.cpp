@@ -77,7 +77,7 @@ bool hasOrientedFan(const MeshView& m, size_t v, size_t cornerCount) {
 // time (vector_math.h). Holds one thread's pending writes; flush() before it goes out of scope.
 class PolarWrites {
 public:
-  explicit PolarWrites(Vector2* out) : out(out) {}
+  explicit PolarWrites(Vector2* out_) : out(out_) {}
   void add(size_t h, double angle, double radius) {
     halfedge[count] = h;
     angles[count] = angle;
