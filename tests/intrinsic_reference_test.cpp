@@ -6,7 +6,7 @@
 //   built from the same lengths as the reference's (|p_tip − p_tail|).
 // - VertexPositionGeometry: the quantities it shares with the intrinsic level (dual areas, angle
 //   sums, scaled angles, curvatures, tangent spaces, length scales), on top of the embedded
-//   overrides of areas and angles; skipped while those overrides are not implemented.
+//   overrides of areas and angles.
 // Deviations (docs/CONVENTIONS.md), checked the meshq way in intrinsic_general_frames_test.cpp:
 // vertex tangent spaces on general meshes, where the reference throws, and on polygon faces of
 // manifold meshes, where the reference's walk leaves the vertex.
@@ -356,21 +356,6 @@ void checkImmediates(const Case& c, EdgeLengthGeometry& g) {
   checkImmediate<Face>(c, "elg.imm.faceCircumradius", [&](Face f) { return g.faceCircumradius(f); });
 }
 
-// Whether the embedded overrides that the shared quantities build on exist yet.
-bool embeddedOverridesAvailable(VertexPositionGeometry& g) {
-  try {
-    g.requireFaceAreas();
-    g.requireCornerAngles();
-    g.unrequireFaceAreas();
-    g.unrequireCornerAngles();
-    return true;
-  } catch (const std::logic_error&) {
-    return false;
-  } catch (const std::runtime_error&) {
-    return true; // a genuine precondition failure: the quantity exists
-  }
-}
-
 void runCase(const std::string& meshFile, const std::string& mode, bool positions) {
   SCOPED_TRACE(meshFile + " (" + mode + ")");
   Case c;
@@ -383,7 +368,6 @@ void runCase(const std::string& meshFile, const std::string& mode, bool position
     checkImmediates(c, *c.lengths);
     return;
   }
-  if (!embeddedOverridesAvailable(*c.positions)) GTEST_SKIP() << "embedded overrides not implemented yet";
   checkSharedQuantities(c, *c.positions, "");
 }
 

@@ -47,14 +47,19 @@ std::unique_ptr<SurfaceMesh> build(const SimplePolygonMesh& soup, bool manifold)
 }
 
 // Calls check(mesh, ref) for every mesh and mode that has a dump of this kind; where the
-// reference failed to build the mesh, meshq must refuse it too.
+// reference failed to build the mesh, meshq must refuse it too. A listed mesh without a dump of
+// this kind in either mode fails (a dump missing from tests/data must not pass unnoticed); returns
+// the number of dumps seen.
 template <typename Check>
-void forEachReferenceDump(const std::vector<std::string>& meshes, const std::string& kind, Check check) {
+size_t forEachReferenceDump(const std::vector<std::string>& meshes, const std::string& kind, Check check) {
+  size_t nDumps = 0;
   for (const std::string& name : meshes) {
     SimplePolygonMesh soup = loadSoup(name);
+    size_t nDumpsOfMesh = 0;
     for (bool manifold : {false, true}) {
       std::string path = referenceDumpPath(name, manifold ? "manifold" : "general", kind);
       if (!fileExists(path)) continue;
+      nDumpsOfMesh++;
       SCOPED_TRACE(path);
       ReferenceDump ref = loadReferenceDump(path);
       if (!ref.loadError.empty()) {
@@ -65,7 +70,10 @@ void forEachReferenceDump(const std::vector<std::string>& meshes, const std::str
       mesh->validateConnectivity();
       check(*mesh, ref, name);
     }
+    if (nDumpsOfMesh == 0) ADD_FAILURE() << "no " << kind << " reference dump of " << name << " in either mode";
+    nDumps += nDumpsOfMesh;
   }
+  return nDumps;
 }
 
 void checkCountsAgainst(SurfaceMesh& mesh, const ReferenceDump& ref, const std::string& what) {
@@ -156,7 +164,8 @@ TEST(MeshReference, EnumerationMatchesOnFullDumps) {
 
 TEST(MeshReference, CountsMatchOnEveryMesh) {
   MESHQ_REQUIRE_SHARED_MESHES();
-  forEachReferenceDump(kAllMeshes, "summary", checkCountsAgainst);
+  // Summary dumps exist for both modes of every mesh.
+  EXPECT_EQ(forEachReferenceDump(kAllMeshes, "summary", checkCountsAgainst), 2 * kAllMeshes.size());
 }
 
 TEST(MeshReference, KnownTopologyOfRealMeshes) {
@@ -218,7 +227,7 @@ void expectSummary(const ReferenceDump& ref, const std::string& name, const std:
 
 TEST(MeshReference, ConnectivitySummariesMatchOnEveryMesh) {
   MESHQ_REQUIRE_SHARED_MESHES();
-  forEachReferenceDump(kAllMeshes, "summary", [](SurfaceMesh& mesh, const ReferenceDump& ref, const std::string&) {
+  auto check = [](SurfaceMesh& mesh, const ReferenceDump& ref, const std::string&) {
     std::vector<std::vector<double>> he, v, e, f, bl, vflags, eflags;
     for (Halfedge h : mesh.halfedges()) {
       he.push_back({double(h.next().getIndex()), double(h.twin().getIndex()), double(h.sibling().getIndex()),
@@ -243,5 +252,6 @@ TEST(MeshReference, ConnectivitySummariesMatchOnEveryMesh) {
     expectSummary(ref, "conn.boundaryLoop", bl, 1);
     expectSummary(ref, "conn.vertexFlags", vflags, 5);
     expectSummary(ref, "conn.edgeFlags", eflags, 3);
-  });
+  };
+  EXPECT_EQ(forEachReferenceDump(kAllMeshes, "summary", check), 2 * kAllMeshes.size());
 }
