@@ -71,8 +71,7 @@ if(MESHQ_CLI_SOURCES)
   find_package(Threads REQUIRED)
   add_executable(meshq_cli ${MESHQ_CLI_SOURCES})
   set_target_properties(meshq_cli PROPERTIES OUTPUT_NAME meshq)
-  # src/ for the IO module's internal writers (io/mesh_formats.h, io/output_buffer.h).
-  target_include_directories(meshq_cli PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  # Only the public headers, as for any program built on the installed package.
   target_compile_definitions(meshq_cli PRIVATE MESHQ_VERSION="${PROJECT_VERSION}")
   meshq_target_warnings(meshq_cli)
   target_link_libraries(meshq_cli PRIVATE meshq CLI11::CLI11 PNG::PNG nlohmann_json::nlohmann_json Threads::Threads)

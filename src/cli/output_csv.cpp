@@ -5,7 +5,7 @@
 
 #include "output_formats.h"
 
-#include "io/output_buffer.h"
+#include "geometrycentral/surface/io_writers.h"
 
 namespace meshq {
 namespace cli {

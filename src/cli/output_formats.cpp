@@ -2,7 +2,7 @@
 
 #include "cli_errors.h"
 
-#include "io/output_buffer.h"
+#include "geometrycentral/surface/io_writers.h"
 
 #include <algorithm>
 #include <cctype>

@@ -8,7 +8,7 @@
 #include "cli_errors.h"
 #include "text_format.h"
 
-#include "io/output_buffer.h"
+#include "geometrycentral/surface/io_writers.h"
 
 namespace meshq {
 namespace cli {

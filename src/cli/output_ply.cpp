@@ -7,7 +7,7 @@
 
 #include "cli_errors.h"
 
-#include "io/mesh_formats.h"
+#include "geometrycentral/surface/io_writers.h"
 
 namespace meshq {
 namespace cli {

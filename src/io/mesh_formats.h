@@ -9,6 +9,7 @@
 // Readers fill `out` from scratch, keep the file's vertex and face order, and never merge or drop.
 // They write the flat soup of io/flat_soup.h; the SimplePolygonMesh forms convert it.
 
+#include "geometrycentral/surface/io_writers.h"
 #include "geometrycentral/surface/simple_polygon_mesh.h"
 
 #include "io/flat_soup.h"
@@ -49,8 +50,7 @@ void readMesh(const char* data, size_t size, const std::string& type, const std:
 void readMesh(const char* data, size_t size, const std::string& type, const std::string& source,
               SimplePolygonMesh& out);
 
-// Named per-element scalar properties, each with one value per element.
-using PropertyList = std::vector<std::pair<std::string, std::vector<double>>>;
+// PropertyList (named per-element scalar properties): geometrycentral/surface/io_writers.h.
 
 // OBJ: v, vt, vn, f (i, i/t, i/t/n, i//n; negative = relative to the vertices read so far), any
 // degree; g/o/s/usemtl/mtllib/l/p and other known records are ignored, unknown records rejected.
@@ -76,10 +76,7 @@ void checkWritable(const SimplePolygonMesh& mesh, const char* writer);
 // Writers. Text formats print doubles with %.17g (exact round trip). Each throws on a mesh the
 // format cannot hold (e.g. an index that does not fit the format's integer types).
 void writeObj(const SimplePolygonMesh& mesh, std::ostream& out);
-// Binary PLY is little-endian with double coordinates and properties; faces are
-// `list uchar int vertex_indices` (wider count/index types only when needed).
-void writePly(const SimplePolygonMesh& mesh, std::ostream& out, bool binary, const PropertyList& vertexProps = {},
-              const PropertyList& faceProps = {});
+// writePly (binary little-endian or ascii, with optional properties): geometrycentral/surface/io_writers.h.
 void writeOff(const SimplePolygonMesh& mesh, std::ostream& out);
 // Polygons are fan-triangulated. Binary STL stores float32 coordinates (rounded); ASCII keeps %.17g.
 void writeStl(const SimplePolygonMesh& mesh, std::ostream& out, bool binary);

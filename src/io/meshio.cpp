@@ -6,7 +6,6 @@
 #include "geometrycentral/surface/surface_mesh_factories.h"
 
 #include "io/mesh_formats.h"
-#include "io/output_buffer.h"
 
 namespace geometrycentral {
 namespace surface {

@@ -9,7 +9,6 @@
 
 #include "io/flat_soup.h"
 #include "io/mesh_formats.h"
-#include "io/output_buffer.h"
 #include "io/text_scanner.h"
 
 #include <algorithm>

@@ -1,18 +1,34 @@
 #pragma once
-// Internal: buffered output for the writers. Numbers are formatted with std::to_chars; doubles use
-// the %.17g form (general notation, 17 significant digits), which reads back to the same bits.
+// meshq extension (geometry-central has no such header): the building blocks of meshq's mesh
+// writers, public so that programs built on meshq, the `meshq` command among them, write numbers
+// and PLY files exactly as the library's writers do.
+//
+//   - OutputBuffer: buffered output to a std::ostream. Doubles are printed with std::to_chars in
+//     the %.17g form (general notation, 17 significant digits), which reads back to the same bits;
+//     binary values are written little-endian whatever the host. Stream failures are reported by
+//     finish(), which throws std::runtime_error.
+//   - writePly: the PLY writer behind writeSurfaceMesh(..., "ply"), with optional per-vertex and
+//     per-face scalar properties.
+
+#include "geometrycentral/surface/simple_polygon_mesh.h"
 
 #include <charconv>
+#include <cstddef>
 #include <cstring>
 #include <ostream>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <type_traits>
+#include <utility>
+#include <vector>
 
 namespace geometrycentral {
 namespace surface {
 namespace io {
 
+// Collects output in a 1 MiB buffer and writes it to `out` when full and at finish(); the stream
+// must outlive the buffer. Call finish() once at the end: what is still buffered is lost otherwise.
 class OutputBuffer {
 public:
   explicit OutputBuffer(std::ostream& out) : out_(out) { buffer_.reserve(flushSize + 64); }
@@ -80,6 +96,20 @@ private:
   std::ostream& out_;
   std::string buffer_;
 };
+
+// Named per-element scalar properties, each with one value per element.
+using PropertyList = std::vector<std::pair<std::string, std::vector<double>>>;
+
+// Writes `mesh` as PLY, binary little-endian (binary = true) or ascii (doubles as %.17g): vertices
+// with `property double x, y, z` and then one `property double <name>` per entry of vertexProps,
+// in order; faces as `property list uchar int vertex_indices` (uint count above degree 255, uint
+// indices above INT32_MAX vertices) and then faceProps likewise. Throws std::runtime_error, naming
+// writePly and the problem, for a polygon index out of range, a mesh too large for 32-bit indices,
+// a property name that is empty, repeated, reserved (x, y, z; vertex_indices, vertex_index) or
+// contains a character below '!' (whitespace, control characters), or a property whose value
+// count differs from its element count.
+void writePly(const SimplePolygonMesh& mesh, std::ostream& out, bool binary, const PropertyList& vertexProps = {},
+              const PropertyList& faceProps = {});
 
 } // namespace io
 } // namespace surface
