@@ -75,7 +75,9 @@ void checkWritable(const SimplePolygonMesh& mesh, const char* writer);
 
 // Writers. Text formats print doubles with %.17g (exact round trip). Each throws on a mesh the
 // format cannot hold (e.g. an index that does not fit the format's integer types).
-void writeObj(const SimplePolygonMesh& mesh, std::ostream& out);
+// OBJ: v lines, one vt per corner when the mesh has UVs, one vn per corner for cornerNormals (face
+// by face, in polygon order; empty for none, otherwise one per corner or it throws), then faces.
+void writeObj(const SimplePolygonMesh& mesh, std::ostream& out, const std::vector<Vector3>& cornerNormals = {});
 // writePly (binary little-endian or ascii, with optional properties): geometrycentral/surface/io_writers.h.
 void writeOff(const SimplePolygonMesh& mesh, std::ostream& out);
 // Polygons are fan-triangulated. Binary STL stores float32 coordinates (rounded); ASCII keeps %.17g.

@@ -177,64 +177,23 @@ CornerData<Vector2> packToParam(SurfaceMesh& mesh, VertexData<double>& valsX, Ve
 
 namespace {
 
-// v lines, then one vt / vn per corner (face order, from f.halfedge()), then f v[/t][/n] lines.
+// io::writeObj on the mesh's soup, with the texture coordinates as its UVs and the normals per
+// corner in the same order (face by face from f.halfedge()).
 bool writeLegacyObj(const std::string& filename, EmbeddedGeometryInterface& geometry, CornerData<Vector2>* texcoords,
                     CornerData<Vector3>* normals) {
   std::ofstream file(filename, std::ios::binary);
   if (!file) return false;
   SurfaceMesh& mesh = geometry.mesh;
-  SimplePolygonMesh soup = toSoup(mesh, geometry, nullptr);
-  io::OutputBuffer out(file);
-  out.put("# Mesh written by meshq\n");
-  for (const Vector3& p : soup.vertexCoordinates) {
-    out.put("v ");
-    out.putDouble(p.x);
-    out.put(' ');
-    out.putDouble(p.y);
-    out.put(' ');
-    out.putDouble(p.z);
-    out.put('\n');
-  }
-  for (Face f : mesh.faces()) {
-    for (Halfedge h : f.adjacentHalfedges()) {
-      if (texcoords) {
-        Vector2 uv = (*texcoords)[h.corner()];
-        out.put("vt ");
-        out.putDouble(uv.x);
-        out.put(' ');
-        out.putDouble(uv.y);
-        out.put('\n');
-      }
-      if (normals) {
-        Vector3 n = (*normals)[h.corner()];
-        out.put("vn ");
-        out.putDouble(n.x);
-        out.put(' ');
-        out.putDouble(n.y);
-        out.put(' ');
-        out.putDouble(n.z);
-        out.put('\n');
-      }
+  SimplePolygonMesh soup = toSoup(mesh, geometry, texcoords);
+  std::vector<Vector3> cornerNormals;
+  if (normals) {
+    cornerNormals.reserve(mesh.nCorners());
+    for (Face f : mesh.faces()) {
+      for (Halfedge h : f.adjacentHalfedges()) cornerNormals.push_back((*normals)[h.corner()]);
     }
-  }
-  size_t corner = 0;
-  for (const std::vector<size_t>& face : soup.polygons) {
-    out.put('f');
-    for (size_t v : face) {
-      corner++;
-      out.put(' ');
-      out.putUnsigned(v + 1);
-      if (texcoords || normals) out.put('/');
-      if (texcoords) out.putUnsigned(corner);
-      if (normals) {
-        out.put('/');
-        out.putUnsigned(corner);
-      }
-    }
-    out.put('\n');
   }
   try {
-    out.finish();
+    io::writeObj(soup, file, cornerNormals);
   } catch (const std::runtime_error&) {
     return false;
   }

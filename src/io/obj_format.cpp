@@ -355,8 +355,18 @@ void readObj(const char* data, size_t size, const std::string& source, FlatSoup&
   assembleUVs(chunks, uvs, out);
 }
 
-void writeObj(const SimplePolygonMesh& mesh, std::ostream& os) {
+void writeObj(const SimplePolygonMesh& mesh, std::ostream& os, const std::vector<Vector3>& cornerNormals) {
   checkWritable(mesh, "writeObj");
+  const bool withUVs = mesh.hasParameterization();
+  const bool withNormals = !cornerNormals.empty();
+  if (withNormals) {
+    size_t nCorners = 0;
+    for (const std::vector<size_t>& face : mesh.polygons) nCorners += face.size();
+    if (cornerNormals.size() != nCorners) {
+      throw std::runtime_error("writeObj: " + std::to_string(cornerNormals.size()) + " corner normals for " +
+                               std::to_string(nCorners) + " corners");
+    }
+  }
   OutputBuffer out(os);
   out.put("# Mesh written by meshq\n#  vertices: ");
   out.putUnsigned(mesh.nVertices());
@@ -372,7 +382,6 @@ void writeObj(const SimplePolygonMesh& mesh, std::ostream& os) {
     out.putDouble(p.z);
     out.put('\n');
   }
-  const bool withUVs = mesh.hasParameterization();
   for (size_t f = 0; withUVs && f < mesh.nFaces(); f++) {
     for (const Vector2& uv : mesh.paramCoordinates[f]) {
       out.put("vt ");
@@ -382,16 +391,29 @@ void writeObj(const SimplePolygonMesh& mesh, std::ostream& os) {
       out.put('\n');
     }
   }
-  // One vt per corner, in face order, so corner c (counted over all faces) uses vt c + 1.
+  for (const Vector3& n : cornerNormals) {
+    out.put("vn ");
+    out.putDouble(n.x);
+    out.put(' ');
+    out.putDouble(n.y);
+    out.put(' ');
+    out.putDouble(n.z);
+    out.put('\n');
+  }
+  // One vt and one vn per corner, in face order, so corner c (counted from 0 over all faces) uses
+  // vt c + 1 and vn c + 1: f v/t, v//n or v/t/n.
   size_t corner = 0;
   for (const std::vector<size_t>& face : mesh.polygons) {
     out.put('f');
     for (size_t v : face) {
+      corner++;
       out.put(' ');
       out.putUnsigned(static_cast<unsigned long long>(v) + 1);
-      if (withUVs) {
+      if (withUVs || withNormals) out.put('/');
+      if (withUVs) out.putUnsigned(corner);
+      if (withNormals) {
         out.put('/');
-        out.putUnsigned(++corner);
+        out.putUnsigned(corner);
       }
     }
     out.put('\n');
