@@ -277,9 +277,12 @@ struct FaceAdjacentFaceNavigator {
 inline HalfedgeCycleSet<VertexOutgoingHalfedgePolicy> Vertex::outgoingHalfedges() const {
   return makeCycleSet<VertexOutgoingHalfedgePolicy>(halfedge());
 }
+// The incoming walks start at the halfedge before halfedge() in its face, found around the vertex
+// (prevOrbitVertex, O(vertex degree)) rather than around the face: a face of a million sides would
+// make every vertex walk cost a million steps.
 inline HalfedgeCycleSet<VertexIncomingHalfedgePolicy> Vertex::incomingHalfedges() const {
   Halfedge h = halfedge();
-  return makeCycleSet<VertexIncomingHalfedgePolicy>(h.getIndex() == INVALID_IND ? h : h.prevOrbitFace());
+  return makeCycleSet<VertexIncomingHalfedgePolicy>(h.getIndex() == INVALID_IND ? h : h.prevOrbitVertex());
 }
 inline HalfedgeCycleSet<VertexAdjacentCornerPolicy> Vertex::adjacentCorners() const {
   return makeCycleSet<VertexAdjacentCornerPolicy>(halfedge());
@@ -290,13 +293,13 @@ inline HalfedgeCycleSet<VertexAdjacentFacePolicy> Vertex::adjacentFaces() const 
 inline NavigationSetBase<VertexAdjacentEdgeNavigator<Vertex>> Vertex::adjacentVertices() const {
   Halfedge h = halfedge();
   bool empty = h.getIndex() == INVALID_IND;
-  Halfedge in = empty ? h : h.prevOrbitFace();
+  Halfedge in = empty || h.getMesh()->usesImplicitTwin() ? h : h.prevOrbitVertex(); // implicit twins: unused
   return NavigationSetBase<VertexAdjacentEdgeNavigator<Vertex>>({h, in, h, false}, empty);
 }
 inline NavigationSetBase<VertexAdjacentEdgeNavigator<Edge>> Vertex::adjacentEdges() const {
   Halfedge h = halfedge();
   bool empty = h.getIndex() == INVALID_IND;
-  Halfedge in = empty ? h : h.prevOrbitFace();
+  Halfedge in = empty || h.getMesh()->usesImplicitTwin() ? h : h.prevOrbitVertex(); // implicit twins: unused
   return NavigationSetBase<VertexAdjacentEdgeNavigator<Edge>>({h, in, h, false}, empty);
 }
 inline HalfedgeCycleSet<EdgeAdjacentHalfedgePolicy> Edge::adjacentHalfedges() const {
