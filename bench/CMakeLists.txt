@@ -59,6 +59,11 @@ if(MESHQ_BENCH_AGAINST_GEOMETRY_CENTRAL)
   target_link_libraries(gc_bench PRIVATE benchmark::benchmark)
 endif()
 
+# ---- Parallel loops under the OpenMP wait policies (docs/BENCHMARKS.md, "OpenMP on a busy machine").
+add_executable(meshq_bench_wait wait_policy_probe.cpp)
+target_link_libraries(meshq_bench_wait PRIVATE meshq)
+meshq_target_warnings(meshq_bench_wait)
+
 # ---- The scaling plot (PNG via libpng), drawn from run_benchmarks.py's CSV.
 add_executable(meshq_bench_plot plot_scaling.cpp)
 target_compile_features(meshq_bench_plot PRIVATE cxx_std_17)
