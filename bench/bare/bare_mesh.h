@@ -47,8 +47,9 @@ struct BareCsc {
 struct BareValue {
   std::vector<double> dense;
   bool cornerLayout = false; // dense is indexed by halfedge, exterior slots unused
-  std::vector<BareCsc<double>> real;
-  std::vector<BareCsc<std::complex<double>>> complex;
+  // {}: results that have no matrices leave these out of their braced initialisers.
+  std::vector<BareCsc<double>> real{};
+  std::vector<BareCsc<std::complex<double>>> complex{};
 };
 
 } // namespace bench

@@ -24,8 +24,8 @@ std::string formatDuration(double seconds) {
 // four times a second; on completion the line is finished with the final time.
 class StepTimer::ProgressLine {
 public:
-  ProgressLine(const std::string& label, double delay)
-      : label(label), delay(delay), watcher([this]() { watch(); }) {}
+  ProgressLine(const std::string& label_, double delay_)
+      : label(label_), delay(delay_), watcher([this]() { watch(); }) {}
   ~ProgressLine() {
     {
       std::lock_guard<std::mutex> lock(mutex);

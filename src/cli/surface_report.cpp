@@ -29,7 +29,7 @@ struct Evaluation {
 // Evaluates each quantity the report needs once, in the order first asked for.
 class ReportQuantities {
 public:
-  ReportQuantities(SurfaceInput& input, StepTimer& timer) : input(input), timer(timer) {}
+  ReportQuantities(SurfaceInput& input_, StepTimer& timer_) : input(input_), timer(timer_) {}
 
   const Evaluation& get(const std::string& name) {
     auto found = cache.find(name);
