@@ -355,6 +355,19 @@ void readObj(const char* data, size_t size, const std::string& source, FlatSoup&
   assembleUVs(chunks, uvs, out);
 }
 
+namespace {
+// "<keyword>x y z\n", each coordinate %.17g.
+void putVectorRecord(OutputBuffer& out, const char* keyword, const Vector3& p) {
+  out.put(keyword);
+  out.putDouble(p.x);
+  out.put(' ');
+  out.putDouble(p.y);
+  out.put(' ');
+  out.putDouble(p.z);
+  out.put('\n');
+}
+} // namespace
+
 void writeObj(const SimplePolygonMesh& mesh, std::ostream& os, const std::vector<Vector3>& cornerNormals) {
   checkWritable(mesh, "writeObj");
   const bool withUVs = mesh.hasParameterization();
@@ -373,15 +386,7 @@ void writeObj(const SimplePolygonMesh& mesh, std::ostream& os, const std::vector
   out.put("\n#     faces: ");
   out.putUnsigned(mesh.nFaces());
   out.put("\n\n");
-  for (const Vector3& p : mesh.vertexCoordinates) {
-    out.put("v ");
-    out.putDouble(p.x);
-    out.put(' ');
-    out.putDouble(p.y);
-    out.put(' ');
-    out.putDouble(p.z);
-    out.put('\n');
-  }
+  for (const Vector3& p : mesh.vertexCoordinates) putVectorRecord(out, "v ", p);
   for (size_t f = 0; withUVs && f < mesh.nFaces(); f++) {
     for (const Vector2& uv : mesh.paramCoordinates[f]) {
       out.put("vt ");
@@ -391,15 +396,7 @@ void writeObj(const SimplePolygonMesh& mesh, std::ostream& os, const std::vector
       out.put('\n');
     }
   }
-  for (const Vector3& n : cornerNormals) {
-    out.put("vn ");
-    out.putDouble(n.x);
-    out.put(' ');
-    out.putDouble(n.y);
-    out.put(' ');
-    out.putDouble(n.z);
-    out.put('\n');
-  }
+  for (const Vector3& n : cornerNormals) putVectorRecord(out, "vn ", n);
   // One vt and one vn per corner, in face order, so corner c (counted from 0 over all faces) uses
   // vt c + 1 and vn c + 1: f v/t, v//n or v/t/n.
   size_t corner = 0;
