@@ -5,7 +5,9 @@ include(GoogleTest)
 file(GLOB MESHQ_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(meshq_tests ${MESHQ_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/test_support.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/reference_dump.cpp)
-target_link_libraries(meshq_tests PRIVATE meshq GTest::gtest GTest::gtest_main)
+# OpenMP too: tests include internal headers whose inline loops carry OpenMP pragmas, and those
+# must compile as they do in the library (one definition, the parallel path under test).
+target_link_libraries(meshq_tests PRIVATE meshq GTest::gtest GTest::gtest_main OpenMP::OpenMP_CXX)
 meshq_target_warnings(meshq_tests)
 target_include_directories(meshq_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
 # Real meshes live beside the repository; tests that need them skip when they are absent.
