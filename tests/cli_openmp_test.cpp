@@ -9,6 +9,8 @@
 #include <cstdlib>
 #include <optional>
 
+using namespace meshq_cli_test;
+
 namespace {
 
 // Sets (or, for nullopt, removes) an environment variable for the lifetime of the object; the
