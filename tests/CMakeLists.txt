@@ -9,6 +9,8 @@ add_executable(meshq_tests ${MESHQ_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/tes
 # must compile as they do in the library (one definition, the parallel path under test).
 target_link_libraries(meshq_tests PRIVATE meshq GTest::gtest GTest::gtest_main OpenMP::OpenMP_CXX)
 meshq_target_warnings(meshq_tests)
+# GCC 12 false positive: `if (c) EXPECT_EQ(...);` is unambiguous (gtest's macros block the else).
+target_compile_options(meshq_tests PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-dangling-else>)
 target_include_directories(meshq_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
 # Real meshes live beside the repository; tests that need them skip when they are absent.
 target_compile_definitions(meshq_tests PRIVATE
