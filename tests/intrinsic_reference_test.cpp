@@ -393,8 +393,8 @@ TEST_P(IntrinsicReference, VertexPositionGeometryManifold) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllMeshes, IntrinsicReference, ::testing::ValuesIn(kMeshes),
-                         [](const ::testing::TestParamInfo<std::string>& info) {
-                           std::string name = info.param;
+                         [](const ::testing::TestParamInfo<std::string>& param) {
+                           std::string name = param.param;
                            for (char& ch : name) {
                              if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
                            }
