@@ -10,7 +10,7 @@
 
 #include "output_formats.h"
 
-#include "io/output_buffer.h"
+#include "geometrycentral/surface/io_writers.h"
 
 #include <cerrno>
 #include <cstdio>

@@ -9,6 +9,7 @@
 // Readers fill `out` from scratch, keep the file's vertex and face order, and never merge or drop.
 // They write the flat soup of io/flat_soup.h; the SimplePolygonMesh forms convert it.
 
+#include "geometrycentral/surface/io_writers.h"
 #include "geometrycentral/surface/simple_polygon_mesh.h"
 
 #include "io/flat_soup.h"
@@ -111,8 +112,7 @@ void readMesh(const char* data, size_t size, const std::string& type, const std:
 void readMesh(const char* data, size_t size, const std::string& type, const std::string& source,
               SimplePolygonMesh& out);
 
-// Named per-element scalar properties, each with one value per element.
-using PropertyList = std::vector<std::pair<std::string, std::vector<double>>>;
+// PropertyList (named per-element scalar properties): geometrycentral/surface/io_writers.h.
 
 // Whether `keyword` starts an OBJ record the reader knows (read or ignored).
 bool isObjKeyword(std::string_view keyword);
@@ -139,11 +139,10 @@ void checkWritable(const SimplePolygonMesh& mesh, const char* writer);
 
 // Writers. Text formats print doubles with %.17g (exact round trip). Each throws on a mesh the
 // format cannot hold (e.g. an index that does not fit the format's integer types).
-void writeObj(const SimplePolygonMesh& mesh, std::ostream& out);
-// Binary PLY is little-endian with double coordinates and properties; faces are
-// `list uchar int vertex_indices` (wider count/index types only when needed).
-void writePly(const SimplePolygonMesh& mesh, std::ostream& out, bool binary, const PropertyList& vertexProps = {},
-              const PropertyList& faceProps = {});
+// OBJ: v lines, one vt per corner when the mesh has UVs, one vn per corner for cornerNormals (face
+// by face, in polygon order; empty for none, otherwise one per corner or it throws), then faces.
+void writeObj(const SimplePolygonMesh& mesh, std::ostream& out, const std::vector<Vector3>& cornerNormals = {});
+// writePly (binary little-endian or ascii, with optional properties): geometrycentral/surface/io_writers.h.
 void writeOff(const SimplePolygonMesh& mesh, std::ostream& out);
 // Polygons are fan-triangulated. Binary STL stores float32 coordinates (rounded); ASCII keeps %.17g.
 void writeStl(const SimplePolygonMesh& mesh, std::ostream& out, bool binary);
