@@ -47,7 +47,7 @@ file(GLOB MESHQ_PYTHON_BINDING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_
 pybind11_add_module(meshq_python MODULE NO_EXTRAS ${MESHQ_PYTHON_BINDING_SOURCES})
 set_target_properties(meshq_python PROPERTIES OUTPUT_NAME _meshq LIBRARY_OUTPUT_DIRECTORY ${MESHQ_PYTHON_PACKAGE_DIR})
 target_link_libraries(meshq_python PRIVATE meshq)
-target_compile_options(meshq_python PRIVATE -Wall -Wextra -Wshadow -Wpedantic)
+meshq_target_warnings(meshq_python)
 
 # The pure-Python files next to the extension, copied at build time.
 file(GLOB MESHQ_PYTHON_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/meshq/*.py
