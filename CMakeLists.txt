@@ -48,6 +48,45 @@ if(MESHQ_HAVE_LIBMVEC)
 endif()
 # -fno-math-errno: meshq never reads errno, and without it GCC cannot vectorise a loop that calls
 # sqrt (it must keep the scalar call that sets errno); the results are the same, IEEE sqrt either way.
+# Sparse direct solvers (numerical/linear_solvers.h): SuiteSparse's CHOLMOD, UMFPACK and SPQR when found
+# (Debian: libsuitesparse-dev, which ships no CMake config, hence find_path/find_library), Eigen's sparse
+# solvers otherwise. AUTO uses SuiteSparse when all its parts are found, ON requires it, OFF never uses it.
+# It is linked privately: the public headers never include SuiteSparse. See docs/DESIGN.md.
+set(MESHQ_USE_SUITESPARSE AUTO CACHE STRING "Use SuiteSparse for the sparse solvers: AUTO, ON or OFF")
+set_property(CACHE MESHQ_USE_SUITESPARSE PROPERTY STRINGS AUTO ON OFF)
+set(MESHQ_HAVE_SUITESPARSE OFF)
+if(NOT MESHQ_USE_SUITESPARSE STREQUAL "OFF")
+  find_path(MESHQ_SUITESPARSE_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
+  set(MESHQ_SUITESPARSE_LIBRARIES "")
+  set(suitesparse_missing "")
+  foreach(component spqr umfpack cholmod suitesparseconfig)
+    find_library(MESHQ_SUITESPARSE_${component}_LIBRARY ${component})
+    if(MESHQ_SUITESPARSE_${component}_LIBRARY)
+      list(APPEND MESHQ_SUITESPARSE_LIBRARIES ${MESHQ_SUITESPARSE_${component}_LIBRARY})
+    else()
+      list(APPEND suitesparse_missing ${component})
+    endif()
+  endforeach()
+  if(NOT MESHQ_SUITESPARSE_INCLUDE_DIR OR NOT EXISTS "${MESHQ_SUITESPARSE_INCLUDE_DIR}/SuiteSparseQR.hpp"
+     OR NOT EXISTS "${MESHQ_SUITESPARSE_INCLUDE_DIR}/umfpack.h")
+    list(APPEND suitesparse_missing "headers (cholmod.h, umfpack.h, SuiteSparseQR.hpp)")
+  endif()
+  if(suitesparse_missing STREQUAL "")
+    set(MESHQ_HAVE_SUITESPARSE ON)
+  elseif(MESHQ_USE_SUITESPARSE STREQUAL "ON")
+    message(FATAL_ERROR "MESHQ_USE_SUITESPARSE=ON but SuiteSparse is incomplete, missing: ${suitesparse_missing} "
+                        "(Debian: apt-get install libsuitesparse-dev)")
+  endif()
+endif()
+if(MESHQ_HAVE_SUITESPARSE)
+  message(STATUS "Sparse solvers: SuiteSparse (CHOLMOD, UMFPACK, SPQR) in ${MESHQ_SUITESPARSE_INCLUDE_DIR}")
+  # Only the two files that use it see the definition, so the rest of the library's objects do not change.
+  set_source_files_properties(src/numerical/linear_solvers.cpp src/numerical/solver_backend_suitesparse.cpp
+    PROPERTIES COMPILE_DEFINITIONS MESHQ_HAVE_SUITESPARSE INCLUDE_DIRECTORIES ${MESHQ_SUITESPARSE_INCLUDE_DIR})
+  target_link_libraries(meshq PRIVATE ${MESHQ_SUITESPARSE_LIBRARIES})
+else()
+  message(STATUS "Sparse solvers: Eigen (SimplicialLLT, SparseLU, SparseQR); SuiteSparse not used")
+endif()
 target_compile_options(meshq PRIVATE -Wall -Wextra -fno-math-errno)
 set_target_properties(meshq PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
