@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs meshq's build dependencies from Debian's packages (run as root or with sudo available).
 set -euo pipefail
-packages=(cmake g++ make libeigen3-dev libgtest-dev libbenchmark-dev libcli11-dev libpng-dev
+packages=(cmake g++ make libeigen3-dev libsuitesparse-dev libgtest-dev libbenchmark-dev libcli11-dev libpng-dev
           nlohmann-json3-dev clang libclang-rt-14-dev libomp-dev python3)
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi

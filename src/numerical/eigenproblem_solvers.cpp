@@ -79,8 +79,9 @@ void massNormalize(const std::string& who, Vector<T>& x, const SparseMatrix<T>& 
   x /= static_cast<RealOf<T>>(s);
 }
 
-// Makes the columns of Y M-orthonormal in place, keeping MY = M Y. A column that is (numerically)
-// in the span of the previous ones is replaced by a fresh pseudo-random one and orthonormalised.
+// Makes the columns of Y M-orthonormal in place, keeping MY = M Y. A column that is numerically in
+// the span of the previous ones (less than 1e-12 of its M-norm left after the projections, so that
+// what is left is mostly rounding) is replaced by a fresh pseudo-random one and orthonormalised.
 template <typename T>
 void massOrthonormalize(const std::string& who, DenseMatrix<T>& Y, DenseMatrix<T>& MY, const SparseMatrix<T>& M) {
   const Eigen::Index k = Y.cols();
@@ -96,7 +97,7 @@ void massOrthonormalize(const std::string& who, DenseMatrix<T>& Y, DenseMatrix<T
       }
       double after = massNorm<T>(Y.col(j), MY.col(j));
       if (!std::isfinite(before)) throwMassNotDefinite<T>(who);
-      if (after > 1e-6 * before && after > 0) {
+      if (after > 1e-12 * before && after > 0) {
         Y.col(j) /= static_cast<RealOf<T>>(after);
         MY.col(j) /= static_cast<RealOf<T>>(after);
         break;
@@ -129,13 +130,19 @@ std::vector<Vector<T>> subspaceIteration(const std::string& who, SparseMatrix<T>
     solver.solve(Y, MX);
     DenseMatrix<T> MY = M * Y;
     massOrthonormalize(who, Y, MY, M);
-    // Rayleigh–Ritz: H = Yᴴ E Y (Hermitian up to rounding), H = V Λ Vᴴ, X = Y V.
-    DenseMatrix<T> H = Y.adjoint() * (E * Y);
+    // Rayleigh–Ritz: H = Yᴴ E Y (Hermitian up to rounding), H = V Λ Vᴴ, X = Y V. The small products
+    // are coefficient-wise (dot products, lazyProduct): Eigen's blocked GEMM would run on OpenMP
+    // threads, whose sums depend on the thread count and which cost more than they save at k ≤ ~50.
+    DenseMatrix<T> EY = E * Y;
+    DenseMatrix<T> H(k, k);
+    for (size_t i = 0; i < k; i++) {
+      for (size_t j = 0; j < k; j++) H(i, j) = Y.col(i).dot(EY.col(j));
+    }
     H = (0.5 * (H + H.adjoint())).eval();
     Eigen::SelfAdjointEigenSolver<DenseMatrix<T>> ritz(H);
     if (ritz.info() != Eigen::Success) throw std::runtime_error(who + ": Rayleigh–Ritz eigensolver failed");
-    X = Y * ritz.eigenvectors();
-    MX = MY * ritz.eigenvectors();
+    X = Y.lazyProduct(ritz.eigenvectors());
+    MX = MY.lazyProduct(ritz.eigenvectors());
   }
   std::vector<Vector<T>> out(k);
   for (size_t j = 0; j < k; j++) out[j] = X.col(j);
