@@ -15,7 +15,8 @@ set(MESHQ_BENCH_AGAINST_GEOMETRY_CENTRAL "" CACHE STRING
 set(BENCH_MESH_DIRS
   MESHQ_BENCH_GENERATED_MESH_DIR="${PROJECT_BINARY_DIR}/tmp/bench-meshes"
   MESHQ_BENCH_SHARED_MESH_DIR="${PROJECT_SOURCE_DIR}/../shared/meshes")
-set(BENCH_COMMON_SOURCES bench_main.cpp bench_cases.cpp bench_meshes.cpp plain_mesh_files.cpp quantity_cases.cpp)
+set(BENCH_COMMON_SOURCES bench_main.cpp bench_cases.cpp bench_meshes.cpp plain_mesh_files.cpp quantity_cases.cpp
+  solver_cases.cpp)
 set(BENCH_MEMORY_SOURCES memory_probe.cpp plain_mesh_files.cpp quantity_cases.cpp)
 file(GLOB BENCH_BARE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bare/*.cpp)
 
@@ -28,6 +29,12 @@ foreach(target meshq_bench meshq_bench_memory)
   target_link_libraries(${target} PRIVATE meshq)
 endforeach()
 target_link_libraries(meshq_bench PRIVATE benchmark::benchmark OpenMP::OpenMP_CXX)
+# The bare CHOLMOD baseline (bare/bare_solvers.cpp) calls SuiteSparse itself.
+if(MESHQ_HAVE_SUITESPARSE)
+  target_compile_definitions(meshq_bench PRIVATE MESHQ_BENCH_HAVE_SUITESPARSE)
+  target_include_directories(meshq_bench SYSTEM PRIVATE ${MESHQ_SUITESPARSE_INCLUDE_DIR})
+  target_link_libraries(meshq_bench PRIVATE ${MESHQ_SUITESPARSE_LIBRARIES})
+endif()
 
 # ---- Against geometry-central, from the same sources minus the meshq-only ones.
 if(MESHQ_BENCH_AGAINST_GEOMETRY_CENTRAL)

@@ -10,9 +10,11 @@
 
 #include "bench_cases.h"
 #include "bench_meshes.h"
+#include "solver_cases.h"
 
 #ifdef MESHQ_BENCH_MESHQ
 #include "bare/bare_benchmarks.h"
+#include "bare/bare_solvers.h"
 #include "machine_ceiling.h"
 #endif
 
@@ -89,8 +91,12 @@ int main(int argc, char** argv) {
 
   for (const std::string& mesh : s.meshes) {
     bench::registerMeshBenchmarks(mesh);
+    bench::registerSolverBenchmarks(mesh);
 #ifdef MESHQ_BENCH_MESHQ
-    if (s.bareBaselines) bench::registerBareBenchmarks(mesh);
+    if (s.bareBaselines) {
+      bench::registerBareBenchmarks(mesh);
+      bench::registerBareSolverBenchmarks(mesh);
+    }
     bench::registerMachineCeilingBenchmarks(mesh);
 #endif
   }

@@ -1,0 +1,17 @@
+#pragma once
+// The sparse-solver benchmarks of one mesh, on A = cotanLaplacian + 1e-8 · vertexLumpedMassMatrix
+// (assembled untimed), through numerical/linear_solvers.h, so they build against meshq and against
+// geometry-central alike:
+//   solver/factor-solve        PositiveDefiniteSolver(A) then one solve: a fresh solve
+//   solver/resolve             one more solve with the kept factorisation
+//   solver/eigenvectors-10     smallestKEigenvectorsPositiveDefinite(A, M, 10), default iterations
+// The meshq build adds bare-solver/{factor-solve,resolve} (CHOLMOD called directly on the same A,
+// bare/bare_solvers.cpp) when it has SuiteSparse.
+
+#include <string>
+
+namespace bench {
+
+void registerSolverBenchmarks(const std::string& meshName);
+
+} // namespace bench
