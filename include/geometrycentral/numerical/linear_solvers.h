@@ -22,7 +22,8 @@
 //                        ratio of the smallest to the largest pivot magnitude of the factorisation
 //                        is below 1e-14 (for Cholesky, of the diagonal of L, squared);
 //                        an eigenproblem iteration that does not converge.
-// The message names the solver, the matrix size and, for a failed pivot, its column.
+// The message names the solver (or function) and the matrix size; CHOLMOD's also names the column
+// of a failed pivot.
 //
 // Solver (QR) accepts rank-deficient matrices: it returns a basic least-squares solution and
 // reports the numerical rank.
