@@ -60,7 +60,7 @@ void expectIndexSizes(SurfaceMesh& mesh) {
 // An intrinsic geometry that is neither realization (constant lengths).
 class UnitLengthGeometry : public IntrinsicGeometryInterface {
 public:
-  explicit UnitLengthGeometry(SurfaceMesh& mesh) : IntrinsicGeometryInterface(mesh) {}
+  explicit UnitLengthGeometry(SurfaceMesh& surface) : IntrinsicGeometryInterface(surface) {}
 
 protected:
   void computeEdgeLengths() override { edgeLengths = EdgeData<double>(mesh, 1.); }

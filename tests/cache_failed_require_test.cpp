@@ -25,7 +25,8 @@ namespace {
 // (intrinsic interface) before faceNormals (embedded interface).
 class FailingGeometry : public VertexPositionGeometry {
 public:
-  FailingGeometry(SurfaceMesh& mesh, const VertexData<Vector3>& positions) : VertexPositionGeometry(mesh, positions) {}
+  FailingGeometry(SurfaceMesh& surface, const VertexData<Vector3>& positions)
+      : VertexPositionGeometry(surface, positions) {}
   bool failAreas = false;
   bool failNormals = false;
   bool areasNeedNormals = true; // the failing face areas compute the normals first

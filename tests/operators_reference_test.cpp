@@ -319,8 +319,8 @@ TEST_P(OperatorsReferenceTest, EveryOperatorMatchesTheReferenceInBothModes) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Operators, OperatorsReferenceTest, ::testing::ValuesIn(referenceMeshes()),
-                         [](const ::testing::TestParamInfo<MeshCase>& info) {
-                           std::string name = info.param.base;
+                         [](const ::testing::TestParamInfo<MeshCase>& testCase) {
+                           std::string name = testCase.param.base;
                            for (char& ch : name) {
                              if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
                            }

@@ -304,7 +304,7 @@ C++: vertexNormals (VertexData<Vector3>), section "Embedded". Python: float64 (n
 C++: faceTangentBasis (FaceData<TangentBasis>), section "Embedded". Python: float64 (nf, 2, 3). A read-only view of the cache, one row per element in the mesh's index order."""
     @property
     def vertex_tangent_basis(self) -> npt.NDArray[np.float64]:
-        """orthonormal (X, Y): X ≈ v.halfedge() projected onto the tangent plane, Y = N_v × X
+        """orthonormal (X, Y), Y = N_v × X: X ≈ v.halfedge() projected onto the tangent plane where the vertex has a frame, else N_v.buildTangentBasis()
 
 C++: vertexTangentBasis (VertexData<TangentBasis>), section "Embedded". Python: float64 (nv, 2, 3). A read-only view of the cache, one row per element in the mesh's index order."""
     @property
@@ -349,7 +349,7 @@ C++: polygonDivergenceMatrix (RealSparse), section "Polygon mesh operators". Pyt
 C++: polygonVertexLumpedMassMatrix (RealSparse), section "Polygon mesh operators". Python: scipy.sparse.csc_matrix float64. The matrix's data, indices and indptr are read-only views of the cached operator."""
     @property
     def polygon_vertex_connection_laplacian(self) -> scipy.sparse.csc_matrix:
-        """V×V Hermitian connection Laplacian of de Goes et al. 2020 in the vertexTangentBasis frames
+        """V×V Hermitian connection Laplacian of de Goes et al. 2020 in the vertexTangentBasis frames; PSD where the area- and angle-weighted vertex normals agree (planar meshes), indefinite in general
 
 C++: polygonVertexConnectionLaplacian (ComplexSparse), section "Polygon mesh operators". Python: scipy.sparse.csc_matrix complex128. The matrix's data, indices and indptr are read-only views of the cached operator."""
     @property
