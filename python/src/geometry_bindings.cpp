@@ -244,16 +244,12 @@ py::object readQuantity(py::object self, const std::string& name, const std::str
       py::gil_scoped_release release;
       applyPythonThreadCount();
       try {
-        (geometry->*require)();
+        (geometry->*require)(); // a require that throws leaves the count as it was
       } catch (const std::runtime_error& error) {
-        (geometry->*unrequire)(); // require() counted the user before the compute threw
         // A group's compute names the group ("DECOperators: faces must be triangular ..."): name the member too.
         std::string message = error.what();
         if (message.compare(0, name.size() + 1, name + ":") != 0) message = name + ": " + message;
         throw std::runtime_error(message);
-      } catch (...) {
-        (geometry->*unrequire)();
-        throw;
       }
     }
     if (!handle.requiredByPython.insert(requireKey).second) {
