@@ -186,32 +186,35 @@ Vector<T> smallestEigenvectorPositiveDefinite(SparseMatrix<T>& energyMatrix, Spa
                            [&](const DenseMatrix<T>&, size_t step) { return step >= nIterations; })[0];
 }
 
-template <typename T>
-Vector<T> smallestEigenvectorSquare(SparseMatrix<T>& energyMatrix, SparseMatrix<T>& massMatrix, size_t nIterations) {
-  const std::string who = "smallestEigenvectorSquare";
-  checkPencil(who, energyMatrix, massMatrix);
-  SquareSolver<T> solver(energyMatrix);
-  Vector<T> x = randomStart<T>(energyMatrix.rows(), 1).col(0);
+// Power iteration x ← unit_M(solver⁻¹ (applied · x)) from the fixed start, nIterations times.
+template <typename T, typename SolverT>
+Vector<T> powerIteration(const std::string& who, SolverT& solver, const SparseMatrix<T>& applied,
+                         const SparseMatrix<T>& massMatrix, size_t nIterations) {
+  Vector<T> x = randomStart<T>(applied.rows(), 1).col(0);
   massNormalize(who, x, massMatrix);
   for (size_t i = 0; i < nIterations; i++) {
-    x = solver.solve(massMatrix * x);
+    x = solver.solve(applied * x);
     massNormalize(who, x, massMatrix);
   }
   return x;
 }
 
+// Inverse iteration on E x = λ M x: converges to the eigenvector of the smallest |λ|.
+template <typename T>
+Vector<T> smallestEigenvectorSquare(SparseMatrix<T>& energyMatrix, SparseMatrix<T>& massMatrix, size_t nIterations) {
+  const std::string who = "smallestEigenvectorSquare";
+  checkPencil(who, energyMatrix, massMatrix);
+  SquareSolver<T> solver(energyMatrix);
+  return powerIteration(who, solver, massMatrix, massMatrix, nIterations);
+}
+
+// Power iteration on M⁻¹ E: converges to the eigenvector of the largest |λ|.
 template <typename T>
 Vector<T> largestEigenvector(SparseMatrix<T>& energyMatrix, SparseMatrix<T>& massMatrix, size_t nIterations) {
   const std::string who = "largestEigenvector";
   checkPencil(who, energyMatrix, massMatrix);
   PositiveDefiniteSolver<T> solver(massMatrix);
-  Vector<T> x = randomStart<T>(energyMatrix.rows(), 1).col(0);
-  massNormalize(who, x, massMatrix);
-  for (size_t i = 0; i < nIterations; i++) {
-    x = solver.solve(energyMatrix * x);
-    massNormalize(who, x, massMatrix);
-  }
-  return x;
+  return powerIteration(who, solver, energyMatrix, massMatrix, nIterations);
 }
 
 template <typename T>
