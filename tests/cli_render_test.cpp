@@ -532,6 +532,28 @@ TEST_F(CliRender, TheUpAxisIsChosenFromTheMeshUnlessGiven) {
   EXPECT_NE(r.out.find("+y up (chosen: the default"), std::string::npos) << r.out;
 }
 
+// Without --view, a mesh much longer front to back than across is seen from the side (spot is long
+// along z: the default front, +z, would show its rear); with --view the azimuth keeps its default
+// front. The report says which front was used and why.
+TEST_F(CliRender, TheFrontIsChosenFromTheMeshUnlessAViewIsGiven) {
+  TestMesh lying = meshq_test::cylinder(0.5, 3., 32, 12); // axis z, 3 long, 1 across; drawn y-up
+  CliResult r = render("lying.obj", lying, "vertexIndices", "auto.png", {"--up", "y"});
+  ASSERT_TRUE(succeeded(r));
+  EXPECT_NE(r.out.find("front +x (chosen: the bounding box is longest along z"), std::string::npos) << r.out;
+  r = render("lying.obj", lying, "vertexIndices", "given.png", {"--up", "y", "--view", "0,0"});
+  ASSERT_TRUE(succeeded(r));
+  EXPECT_NE(r.out.find("front +z (the default for a given --view)"), std::string::npos) << r.out;
+  Picture side = decodePng(dir.path("auto.png")), end = decodePng(dir.path("given.png"));
+  Coverage a = surfaceCoverage(side, findColourBar(side).x - 60, side.height / 8);
+  Coverage b = surfaceCoverage(end, findColourBar(end).x - 60, end.height / 8);
+  EXPECT_GT(a.maxX - a.minX, 2 * (a.maxY - a.minY)) << "chosen front: the long side";
+  EXPECT_LT(b.maxX - b.minX, 1.3 * (b.maxY - b.minY)) << "given view 0,0: end-on, a disc";
+  // Not much longer one way than the other: the default front.
+  r = render("torus.obj", meshq_test::torus(2., 0.7, 24, 12), "vertexIndices", "t.png", {});
+  ASSERT_TRUE(succeeded(r));
+  EXPECT_NE(r.out.find("front +z (chosen: the default"), std::string::npos) << r.out;
+}
+
 TEST_F(CliRender, DeterministicAndTheViewChangesThePicture) {
   TestMesh mesh = meshq_test::torus(2., 0.7, 24, 12);
   ASSERT_TRUE(succeeded(render("t.obj", mesh, "vertexIndices", "a.png", {"--quiet"})));

@@ -119,7 +119,8 @@ int runCommandLine(int argc, char** argv) {
   renderCommand->add_option("-o,--output", render.outputPath, "output picture (.png)")->required();
   renderCommand->add_option("--size", size, "picture size WIDTHxHEIGHT")->capture_default_str();
   std::vector<double> view = {render.view.azimuthDegrees, render.view.elevationDegrees};
-  renderCommand->add_option("--view", view, "camera azimuth,elevation in degrees (azimuth 0 looks from the front)")
+  CLI::Option* viewOption =
+      renderCommand->add_option("--view", view, "camera azimuth,elevation in degrees (azimuth 0 looks from the front)")
       ->delimiter(',')
       ->expected(2)
       ->capture_default_str();
@@ -195,6 +196,8 @@ int runCommandLine(int argc, char** argv) {
       }
     }
     render.view.upAxis = up == "auto" ? -1 : up[0] - 'x';
+    // Without --view the front is chosen from the mesh; a given azimuth is measured from the default front.
+    render.view.frontAxis = viewOption->count() > 0 ? kDefaultFront : kChooseFront;
     return runRender(render);
   }
   return runBuiltinReport(torus, quiet);

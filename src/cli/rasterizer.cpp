@@ -1,8 +1,11 @@
 #include "rasterizer.h"
 
+#include "text_format.h"
+
 #include "geometrycentral/utilities/utilities.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -45,9 +48,13 @@ namespace {
 // cos(el) sin(az) R + sin(el) U + cos(el) cos(az) F.
 Vector3 towardsEyeDirection(const ViewDirection& view, Vector3& upAxis) {
   const Vector3 axes[3] = {{1., 0., 0.}, {0., 1., 0.}, {0., 0., 1.}};
-  Vector3 right = view.upAxis == 0 ? axes[1] : axes[0];
   upAxis = axes[view.upAxis];
+  Vector3 right = view.upAxis == 0 ? axes[1] : axes[0];
   Vector3 front = cross(right, upAxis);
+  if (view.frontAxis >= 0) { // a given horizontal front F: the right axis R = U × F, so R × U = F
+    front = axes[view.frontAxis];
+    right = cross(upAxis, front);
+  }
   const double degree = geometrycentral::PI / 180.;
   double azimuth = view.azimuthDegrees * degree;
   double elevation = std::max(-89., std::min(89., view.elevationDegrees)) * degree;
@@ -57,7 +64,10 @@ Vector3 towardsEyeDirection(const ViewDirection& view, Vector3& upAxis) {
 
 } // namespace
 
-int chooseUpAxis(const std::vector<Vector3>& positions, std::string& reason) {
+namespace {
+
+// The bounding box's extents along x, y and z (zeros for no points).
+std::array<double, 3> boxExtents(const std::vector<Vector3>& positions) {
   double low[3] = {0., 0., 0.}, high[3] = {0., 0., 0.};
   for (size_t i = 0; i < positions.size(); i++) {
     const double p[3] = {positions[i].x, positions[i].y, positions[i].z};
@@ -66,7 +76,33 @@ int chooseUpAxis(const std::vector<Vector3>& positions, std::string& reason) {
       high[k] = i == 0 ? p[k] : std::max(high[k], p[k]);
     }
   }
-  const double x = high[0] - low[0], y = high[1] - low[1], z = high[2] - low[2];
+  return {high[0] - low[0], high[1] - low[1], high[2] - low[2]};
+}
+
+// The axis of the up axis's default front (its sign is in frontName).
+int defaultFrontAxis(int upAxis) { return upAxis == 2 ? 1 : 2; }
+
+} // namespace
+
+int chooseFrontAxis(const std::vector<Vector3>& positions, int upAxis, std::string& reason) {
+  const std::array<double, 3> extent = boxExtents(positions);
+  const int front = defaultFrontAxis(upAxis), other = 3 - upAxis - front;
+  if (extent[front] > 1.25 * extent[other]) {
+    reason = formatted("chosen: the bounding box is longest along %c, so the camera faces its long side", 'x' + front);
+    return other;
+  }
+  reason = "chosen: the default, the mesh is not much longer front to back than across";
+  return kDefaultFront;
+}
+
+std::string frontName(const ViewDirection& view) {
+  if (view.frontAxis >= 0) return std::string("+") + char('x' + view.frontAxis);
+  return std::string(view.upAxis == 1 ? "+" : "-") + char('x' + defaultFrontAxis(view.upAxis));
+}
+
+int chooseUpAxis(const std::vector<Vector3>& positions, std::string& reason) {
+  const std::array<double, 3> extent = boxExtents(positions);
+  const double x = extent[0], y = extent[1], z = extent[2];
   if (z >= x && z >= 1.25 * y) {
     reason = "chosen: the bounding box is tallest along z";
     return 2;

@@ -26,13 +26,17 @@ struct TriangleSoup {
 TriangleSoup fanTriangulate(const std::vector<std::vector<size_t>>& polygons, const std::vector<Vector3>& positions);
 
 // Where the camera looks from: azimuth around the up axis (0 = from the front, positive towards
-// the right) and elevation above the horizon, in degrees (elevation is kept within ±89°), and the
+// the right) and elevation above the horizon, in degrees (elevation is kept within ±89°), the
 // coordinate axis that points up in the picture: 0 = +x, 1 = +y, 2 = +z (−1: not chosen yet, see
-// chooseUpAxis).
+// chooseUpAxis), and the front, the horizontal direction the camera sits on at azimuth 0:
+// 0 = +x, 1 = +y, 2 = +z, kDefaultFront = the up axis's default (y up: +z, z up: −y, x up: −z),
+// kChooseFront = not chosen yet (see chooseFrontAxis).
+constexpr int kDefaultFront = -1, kChooseFront = -2;
 struct ViewDirection {
   double azimuthDegrees = 25.;
   double elevationDegrees = 20.;
   int upAxis = 1;
+  int frontAxis = kDefaultFront;
 };
 
 // Looks at the bounding sphere of the points from the given direction with a 30° field of view,
@@ -49,6 +53,13 @@ struct Camera {
 // and at least 1.25 times as tall as along y (scans and CAD models are often z-up), else +y (the
 // OBJ convention). `reason` says which rule decided, for the report.
 int chooseUpAxis(const std::vector<Vector3>& positions, std::string& reason);
+// The front for a mesh whose user set neither it nor the view: the default of the up axis, unless
+// the bounding box is more than 1.25 times as long along that default as along the other
+// horizontal axis — the camera would see the mesh end-on (a cow from behind) — then +(the other
+// axis), so the picture shows the long side. `reason` says which, for the report.
+int chooseFrontAxis(const std::vector<Vector3>& positions, int upAxis, std::string& reason);
+// "+z", "-y", …: the front the view uses, for the report.
+std::string frontName(const ViewDirection& view);
 
 Camera fitCamera(const std::vector<Vector3>& positions, const ViewDirection& view, double viewportX,
                  double viewportY, double viewportWidth, double viewportHeight, double margin);

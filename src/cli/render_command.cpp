@@ -68,6 +68,10 @@ int runRender(const RenderOptions& options) {
   request.view = options.view;
   std::string upReason = "given";
   if (request.view.upAxis < 0) request.view.upAxis = chooseUpAxis(request.surface.positions, upReason);
+  std::string frontReason = "the default for a given --view";
+  if (request.view.frontAxis == kChooseFront) {
+    request.view.frontAxis = chooseFrontAxis(request.surface.positions, request.view.upAxis, frontReason);
+  }
   request.width = options.width;
   request.height = options.height;
   request.title = field.title;
@@ -105,8 +109,9 @@ int runRender(const RenderOptions& options) {
                            r.low, r.high, r.diverging ? " (symmetric about 0)" : "",
                            options.fixedRange ? " (given)" : "", r.clampedCount, r.nonFiniteCount);
     if (noise) std::cout << noiseNote << "\n";
-    std::cout << formatted("view: azimuth %g, elevation %g, +%c up (%s)\n", request.view.azimuthDegrees,
-                           request.view.elevationDegrees, char('x' + request.view.upAxis), upReason.c_str());
+    std::cout << formatted("view: azimuth %g, elevation %g, +%c up (%s), front %s (%s)\n",
+                           request.view.azimuthDegrees, request.view.elevationDegrees, char('x' + request.view.upAxis),
+                           upReason.c_str(), frontName(request.view).c_str(), frontReason.c_str());
     std::cout << formatted("wrote %s (%d x %d)\n", options.outputPath.c_str(), options.width, options.height);
   }
   return 0;
