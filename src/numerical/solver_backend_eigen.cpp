@@ -136,7 +136,10 @@ public:
     qr.compute(AH);
     if (qr.info() != Eigen::Success) throwSolverError(who, "QR factorisation failed", A.rows(), A.cols());
     Eigen::Index r = rank();
-    R11H = SparseMatrix<T>(qr.matrixR().topLeftCorner(r, r)).adjoint();
+    // SparseQR leaves R's row indices unsorted within a column, which a block copy requires sorted:
+    // a round trip through row-major storage sorts them.
+    SparseMatrix<T> R = Eigen::SparseMatrix<T, Eigen::RowMajor>(qr.matrixR());
+    R11H = SparseMatrix<T>(R.topLeftCorner(r, r)).adjoint();
   }
   void solve(T* x, const T* b, Eigen::Index nRhs) override {
     Eigen::Index r = rank();
