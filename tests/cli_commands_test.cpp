@@ -243,6 +243,11 @@ TEST_F(CliInfo, PolygonAndNonManifoldMeshesAreReportedWithoutFailing) {
   CliResult r = runCli({"info", cube});
   ASSERT_TRUE(succeeded(r));
   EXPECT_NE(reportLine(r.out, "elements").find("8 vertices, 12 edges, 6 faces (all of degree 4)"), std::string::npos);
+  std::string single = dir.path("one.obj");
+  writeObj(single, meshq_test::singleTriangle());
+  CliResult one = runCli({"info", single});
+  ASSERT_TRUE(succeeded(one));
+  EXPECT_NE(reportLine(one.out, "elements").find("3 vertices, 3 edges, 1 face ("), std::string::npos) << one.out;
   EXPECT_NEAR(numbersIn(reportLine(r.out, "area"))[0], 6., 1e-9); // the unit cube
   // Planar quads: each vertex has angle sum 3π/2, K_v = π/2, Σ = 4π exactly.
   EXPECT_NEAR(numbersIn(reportLine(r.out, "Gauss-Bonnet"))[0], 4. * PI, 1e-9);

@@ -187,9 +187,10 @@ void printSurfaceReport(SurfaceInput& input, const ExactTorusValues* exact, Step
   out << "meshq " << MESHQ_VERSION << " surface report\n";
   out << "  surface      " << input.description
       << (input.manifoldReader ? " (ManifoldSurfaceMesh)" : " (general SurfaceMesh)") << "\n";
-  out << formatted("  elements     %zu vertices, %zu edges, %zu faces (%s), %zu halfedges, %zu corners\n",
-                   mesh.nVertices(), mesh.nEdges(), mesh.nFaces(), faceDegreeDescription(mesh).c_str(),
-                   mesh.nHalfedges(), mesh.nCorners());
+  out << "  elements     " << counted(mesh.nVertices(), "vertex", "vertices") << ", "
+      << counted(mesh.nEdges(), "edge", "edges") << ", " << counted(mesh.nFaces(), "face", "faces") << " ("
+      << faceDegreeDescription(mesh) << "), " << counted(mesh.nHalfedges(), "halfedge", "halfedges") << ", "
+      << counted(mesh.nCorners(), "corner", "corners") << "\n";
 
   struct Topology {
     int chi, genus;

@@ -33,5 +33,9 @@ std::string singleLine(const std::string& message) {
   return out;
 }
 
+std::string counted(size_t n, const char* singular, const char* plural) {
+  return std::to_string(n) + " " + (n == 1 ? singular : plural);
+}
+
 } // namespace cli
 } // namespace meshq
