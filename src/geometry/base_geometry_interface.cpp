@@ -21,6 +21,7 @@ BaseGeometryInterface::~BaseGeometryInterface() {}
 // others are still recomputed; the first exception is rethrown once all have been tried.
 void BaseGeometryInterface::refreshQuantities() {
   std::lock_guard<std::recursive_mutex> lock(cacheMutex);
+  compactGeometry.reset(); // the input or the mesh may have changed
   for (DependentQuantity* q : quantities) q->computed = false;
   std::exception_ptr firstError;
   for (DependentQuantity* q : quantities) {
@@ -36,7 +37,73 @@ void BaseGeometryInterface::refreshQuantities() {
 
 void BaseGeometryInterface::purgeQuantities() {
   std::lock_guard<std::recursive_mutex> lock(cacheMutex);
+  compactGeometry.reset();
+  compactMesh.reset();
+  compactMaps.reset();
   for (DependentQuantity* q : quantities) q->clearIfNotRequired();
+}
+
+namespace {
+
+// A compressed copy of `mesh` and, per element kind, the raw index in `mesh` of each of its
+// elements (compress() is stable, so its permutations are these maps).
+std::unique_ptr<SurfaceMesh> compressedCopy(SurfaceMesh& mesh, CompactMeshMaps& maps) {
+  std::unique_ptr<SurfaceMesh> copy = mesh.copy();
+  maps.mesh = &mesh;
+  auto record = [](std::vector<size_t>& into) { return [&into](const std::vector<size_t>& newToOld) { into = newToOld; }; };
+  copy->vertexPermuteCallbackList.push_back(record(maps.vertex));
+  copy->halfedgePermuteCallbackList.push_back(record(maps.halfedge));
+  copy->edgePermuteCallbackList.push_back(record(maps.edge));
+  copy->facePermuteCallbackList.push_back(record(maps.face));
+  copy->boundaryLoopPermuteCallbackList.push_back(record(maps.boundaryLoop));
+  copy->compress();
+  for (auto* list : {&copy->vertexPermuteCallbackList, &copy->halfedgePermuteCallbackList,
+                     &copy->edgePermuteCallbackList, &copy->facePermuteCallbackList,
+                     &copy->boundaryLoopPermuteCallbackList}) {
+    list->clear();
+  }
+  return copy;
+}
+
+} // namespace
+
+bool BaseGeometryInterface::computeOnCompactCopy(DependentQuantity& node) {
+  if (mesh.isCompressed() || !node.clearable) return false;
+  std::lock_guard<std::recursive_mutex> lock(cacheMutex);
+  if (!compactGeometry || compactMeshTick != mesh.modificationTick()) {
+    compactGeometry.reset();
+    compactMaps.reset(new CompactMeshMaps());
+    compactMesh = compressedCopy(mesh, *compactMaps);
+    compactGeometry = makeCompactGeometry(*compactMesh, *compactMaps);
+    compactMeshTick = mesh.modificationTick();
+  }
+  size_t slot = 0;
+  while (slot < quantities.size() && quantities[slot] != &node) slot++;
+  if (slot == quantities.size() || compactGeometry->quantities.size() != quantities.size()) {
+    throw std::logic_error("BaseGeometryInterface: a quantity of an edited mesh has no counterpart on the compressed copy");
+  }
+  DependentQuantity& compactNode = *compactGeometry->quantities[slot];
+  compactNode.ensureHave();
+  node.adoptFrom(compactNode, *compactMaps);
+  return true;
+}
+
+std::unique_ptr<BaseGeometryInterface> BaseGeometryInterface::makeCompactGeometry(SurfaceMesh& targetMesh,
+                                                                                  const CompactMeshMaps& maps) {
+  if (typeid(*this) == typeid(VertexPositionGeometry)) {
+    const VertexData<Vector3>& positions = static_cast<VertexPositionGeometry&>(*this).inputVertexPositions;
+    VertexData<Vector3> gathered(targetMesh);
+    for (size_t i = 0; i < maps.vertex.size(); i++) gathered[i] = positions[maps.vertex[i]];
+    return std::unique_ptr<BaseGeometryInterface>(new VertexPositionGeometry(targetMesh, gathered));
+  }
+  if (typeid(*this) == typeid(EdgeLengthGeometry)) {
+    const EdgeData<double>& lengths = static_cast<EdgeLengthGeometry&>(*this).inputEdgeLengths;
+    EdgeData<double> gathered(targetMesh);
+    for (size_t i = 0; i < maps.edge.size(); i++) gathered[i] = lengths[maps.edge[i]];
+    return std::unique_ptr<BaseGeometryInterface>(new EdgeLengthGeometry(targetMesh, gathered));
+  }
+  throw std::logic_error(std::string("a ") + typeid(*this).name() +
+                         " cannot compute quantities on a mesh with dead elements: call mesh.compress() first");
 }
 
 // The realizations are the only subclasses with an input to carry over; dispatch to theirs.

@@ -344,9 +344,8 @@ void ManifoldSurfaceMesh::buildFromTwinSides(const Polygons& polygons, size_t nV
   nEdgesCount = nE;
   nEdgesCapacityCount = nE;
   nFacesCount = nF;
-  nFacesFillCount = nF;
   nBoundaryLoopsCount = nBL;
-  nBoundaryLoopsFillCount = nBL;
+  setFillCountsToCounts();
 }
 
 ManifoldSurfaceMesh::ManifoldSurfaceMesh(const std::vector<std::vector<size_t>>& polygons) : SurfaceMesh(true) {
@@ -367,6 +366,12 @@ std::unique_ptr<ManifoldSurfaceMesh> ManifoldSurfaceMesh::copy() const {
 }
 
 std::unique_ptr<SurfaceMesh> ManifoldSurfaceMesh::copyToSurfaceMesh() const { return copy(); }
+
+VertexData<Vertex> ManifoldSurfaceMesh::separateNonmanifoldVertices() {
+  VertexData<Vertex> parents(*this);
+  for (Vertex v : vertices()) parents[v] = v;
+  return parents;
+}
 
 } // namespace surface
 } // namespace geometrycentral

@@ -1,10 +1,12 @@
 #pragma once
 // MeshView: plain pointers into a mesh's connectivity arrays, so quantity kernels are loops over
-// contiguous memory with no handle objects. Raw indices are dense because meshes are compressed.
+// contiguous memory with no handle objects. Only for compressed meshes (raw indices dense, buffers
+// exactly the counts); the geometry computes on a compressed copy of an edited mesh.
 
 #include "geometrycentral/surface/surface_mesh.h"
 
 #include <cstddef>
+#include <stdexcept>
 
 namespace geometrycentral {
 namespace surface {
@@ -31,7 +33,9 @@ struct MeshView {
         heFace(mesh.rawHalfedgeFace().data()), heEdge(mesh.rawHalfedgeEdge().data()),
         heSibling(mesh.rawHalfedgeSibling().data()), vHalfedge(mesh.rawVertexHalfedge().data()),
         fHalfedge(mesh.rawFaceHalfedge().data()), eHalfedge(mesh.rawEdgeHalfedge().data()),
-        implicitTwin(mesh.usesImplicitTwin()), allTriangles(mesh.nInteriorHalfedges() == 3 * mesh.nFaces()) {}
+        implicitTwin(mesh.usesImplicitTwin()), allTriangles(mesh.nInteriorHalfedges() == 3 * mesh.nFaces()) {
+    if (!mesh.isCompressed()) throw std::logic_error("MeshView: the mesh has dead elements (call compress() first)");
+  }
 
   size_t tail(size_t h) const { return heVertex[h]; }
   size_t faceDegree(size_t f) const {

@@ -188,7 +188,7 @@ void SurfaceMesh::buildGeneral(const Polygons& polygons) {
   nEdgesCount = eHalfedgeArr.size();
   nEdgesCapacityCount = nEdgesCount;
   nFacesCount = nF;
-  nFacesFillCount = nF;
+  setFillCountsToCounts();
 }
 
 SurfaceMesh::SurfaceMesh(const std::vector<std::vector<size_t>>& polygons) : useImplicitTwinFlag(false) {
@@ -372,8 +372,8 @@ std::array<Halfedge, 4> Edge::diamondBoundary() const {
 // ---- Indices
 
 namespace {
-// A compressed mesh (always, until mutation lands) numbers its live elements densely in raw order,
-// so the dense index of element i is i: one write pass, no liveness test.
+// A compressed mesh numbers its live elements densely in raw order, so the dense index of element
+// i is i: one write pass, no liveness test.
 template <typename E>
 MeshData<E, size_t> rawOrderIndices(SurfaceMesh& mesh) {
   MeshData<E, size_t> out(mesh, typename MeshData<E, size_t>::Uninitialized{});
@@ -393,21 +393,31 @@ MeshData<E, size_t> indicesWhere(SurfaceMesh& mesh, Predicate counted) {
   for (Eigen::Index i = 0; i < out.raw().size(); i++) index[i] = counted(size_t(i)) ? next++ : INVALID_IND;
   return out;
 }
+
+// Dense indices of the live elements of kind E, in iteration order.
+template <typename E>
+MeshData<E, size_t> denseIndices(SurfaceMesh& mesh) {
+  if (mesh.isCompressed()) return rawOrderIndices<E>(mesh);
+  return indicesWhere<E>(mesh, [&](size_t i) { return i < elementIndexSize<E>(&mesh) && elementIsLive<E>(&mesh, i); });
+}
 } // namespace
 
-VertexData<size_t> SurfaceMesh::getVertexIndices() { return rawOrderIndices<Vertex>(*this); }
-HalfedgeData<size_t> SurfaceMesh::getHalfedgeIndices() { return rawOrderIndices<Halfedge>(*this); }
-EdgeData<size_t> SurfaceMesh::getEdgeIndices() { return rawOrderIndices<Edge>(*this); }
-FaceData<size_t> SurfaceMesh::getFaceIndices() { return rawOrderIndices<Face>(*this); }
-BoundaryLoopData<size_t> SurfaceMesh::getBoundaryLoopIndices() { return rawOrderIndices<BoundaryLoop>(*this); }
+VertexData<size_t> SurfaceMesh::getVertexIndices() { return denseIndices<Vertex>(*this); }
+HalfedgeData<size_t> SurfaceMesh::getHalfedgeIndices() { return denseIndices<Halfedge>(*this); }
+EdgeData<size_t> SurfaceMesh::getEdgeIndices() { return denseIndices<Edge>(*this); }
+FaceData<size_t> SurfaceMesh::getFaceIndices() { return denseIndices<Face>(*this); }
+BoundaryLoopData<size_t> SurfaceMesh::getBoundaryLoopIndices() { return denseIndices<BoundaryLoop>(*this); }
 // Corners are the interior halfedges.
 CornerData<size_t> SurfaceMesh::getCornerIndices() {
-  if (nInteriorHalfedges() == nHalfedgesCapacity()) return rawOrderIndices<Corner>(*this); // no exterior halfedges
-  const size_t* face = heFaceArr.data();
-  const size_t nFacesHere = nFaces();
-  return indicesWhere<Corner>(*this, [&](size_t h) { return face[h] < nFacesHere; });
+  if (isCompressed() && nInteriorHalfedges() == nHalfedgesCapacity()) return rawOrderIndices<Corner>(*this);
+  return indicesWhere<Corner>(*this, [&](size_t h) { return h < halfedgeIndexSize() && CornerRangeF::elementOkay(*this, h); });
 }
 VertexData<size_t> SurfaceMesh::getInteriorVertexIndices() {
+  if (!isCompressed()) {
+    return indicesWhere<Vertex>(*this, [&](size_t v) {
+      return v < vertexIndexSize() && VertexRangeF::elementOkay(*this, v) && !Vertex(this, v).isBoundary();
+    });
+  }
   const std::vector<char> isBoundary = vertexBoundaryFlags(MeshView(*this));
   return indicesWhere<Vertex>(*this, [&](size_t v) { return !isBoundary[v]; });
 }
@@ -459,14 +469,18 @@ void SurfaceMesh::copyArraysTo(SurfaceMesh& target) const {
   target.fHalfedgeArr = fHalfedgeArr;
   target.useImplicitTwinFlag = useImplicitTwinFlag;
   target.nHalfedgesCount = nHalfedgesCount;
+  target.nHalfedgesFillCount = nHalfedgesFillCount;
   target.nInteriorHalfedgesCount = nInteriorHalfedgesCount;
   target.nVerticesCount = nVerticesCount;
+  target.nVerticesFillCount = nVerticesFillCount;
   target.nEdgesCount = nEdgesCount;
+  target.nEdgesFillCount = nEdgesFillCount;
   target.nEdgesCapacityCount = nEdgesCapacityCount;
   target.nFacesCount = nFacesCount;
   target.nFacesFillCount = nFacesFillCount;
   target.nBoundaryLoopsCount = nBoundaryLoopsCount;
   target.nBoundaryLoopsFillCount = nBoundaryLoopsFillCount;
+  target.isCompressedFlag = isCompressedFlag;
 }
 
 std::unique_ptr<SurfaceMesh> SurfaceMesh::copy() const { return copyToSurfaceMesh(); }
@@ -569,6 +583,7 @@ void SurfaceMesh::validateConnectivity() {
   for (Edge e : edges()) {
     nLiveEdges++;
     if (e.halfedge().isDead() || e.halfedge().edge() != e) fail(name("edge", e.getIndex()) + ": halfedge() is not on it");
+    if (!e.halfedge().isInterior()) fail(name("edge", e.getIndex()) + ": halfedge() is exterior");
   }
   if (nLiveEdges != nEdgesCount) fail("edge count mismatch");
 
@@ -577,8 +592,13 @@ void SurfaceMesh::validateConnectivity() {
     nLiveVertices++;
     Halfedge h = v.halfedge();
     if (h.getIndex() >= nHCap || h.isDead() || h.vertex() != v) fail(name("vertex", v.getIndex()) + ": halfedge() does not leave it");
-    if (useImplicitTwinFlag && v.isBoundary() && h.twin().isInterior())
-      fail(name("boundary vertex", v.getIndex()) + ": halfedge() is not the boundary one");
+    if (useImplicitTwinFlag) {
+      bool onBoundary = false;
+      for (Halfedge g : v.outgoingHalfedges()) onBoundary = onBoundary || !g.isInterior();
+      if (!h.isInterior()) fail(name("vertex", v.getIndex()) + ": halfedge() is exterior");
+      if (onBoundary && h.twin().isInterior())
+        fail(name("boundary vertex", v.getIndex()) + ": halfedge() is not the one along the boundary");
+    }
     size_t k = 0;
     for (Halfedge g : v.outgoingHalfedges()) {
       if (g.vertex() != v) fail(name("vertex", v.getIndex()) + ": outgoing walk leaves the vertex");
@@ -598,6 +618,38 @@ void SurfaceMesh::validateConnectivity() {
   }
   for (Halfedge h : halfedges()) {
     if (seen[h.getIndex()] != 1) fail(name("halfedge", h.getIndex()) + " is not exactly once in its vertex's outgoing walk");
+  }
+  // Likewise in its tip's incoming walk; on a general mesh both lists run in increasing index
+  // order from their start, the smallest member.
+  std::fill(seen.begin(), seen.end(), 0);
+  for (Vertex v : vertices()) {
+    for (Halfedge g : v.incomingHalfedges()) seen[g.getIndex()]++;
+  }
+  for (Halfedge h : halfedges()) {
+    if (seen[h.getIndex()] != 1) fail(name("halfedge", h.getIndex()) + " is not exactly once in its tip's incoming walk");
+  }
+  if (!useImplicitTwinFlag) {
+    for (Vertex v : vertices()) {
+      for (const auto& list : {std::make_pair(&vHeOutStartArr, &heVertOutNextArr), std::make_pair(&vHeInStartArr, &heVertInNextArr)}) {
+        const std::vector<size_t>& next = *list.second;
+        const size_t start = (*list.first)[v.getIndex()];
+        if (start >= nHCap || heNextArr[start] == INVALID_IND) fail(name("vertex", v.getIndex()) + ": list start is not a halfedge");
+        for (size_t g = start; next[g] != start; g = next[g]) {
+          if (next[g] < g) fail(name("vertex", v.getIndex()) + ": list not in increasing halfedge order");
+        }
+      }
+    }
+  }
+  if (nHalfedgesCount > nHalfedgesFillCount || nHalfedgesFillCount > nHalfedgesCapacity() ||
+      nVerticesCount > nVerticesFillCount || nVerticesFillCount > nVerticesCapacity() ||
+      nEdgesCount > nEdgesFillCount || nEdgesFillCount > nEdgesCapacity() || nFacesCount > nFacesFillCount ||
+      nBoundaryLoopsCount > nBoundaryLoopsFillCount || nFacesFillCount + nBoundaryLoopsFillCount > fHalfedgeArr.size() ||
+      (useImplicitTwinFlag && (nEdgesCapacity() * 2 != nHalfedgesCapacity() || nEdgesFillCount * 2 != nHalfedgesFillCount))) {
+    fail("counts, fill counts and capacities are inconsistent");
+  }
+  if (isCompressedFlag && (nHalfedgesCount != nHalfedgesCapacity() || nVerticesCount != nVerticesCapacity() ||
+                           nEdgesCount != nEdgesCapacity() || nFacesCount + nBoundaryLoopsCount != fHalfedgeArr.size())) {
+    fail("a compressed mesh has buffers larger than its counts");
   }
 
   size_t nLiveLoops = 0;

@@ -46,13 +46,12 @@ protected:
   void computeEdgeCotanWeights() override;
 
   virtual void computePolygonDECOperators();
-  DependentQuantity polygonDECOperatorsQ{[this]() { computePolygonDECOperators(); },
-                                         [this]() {
-                                           for (RealSparse* m :
-                                                {MESHQ_EMBEDDED_QUANTITIES(MESHQ_ADDRESS_IF_PolygonDECOperators)})
-                                             *m = RealSparse();
-                                         },
-                                         quantities, cacheMutex};
+  DependentQuantityGroup<RealSparse> polygonDECOperatorsQ{
+      {MESHQ_EMBEDDED_QUANTITIES(MESHQ_ADDRESS_IF_PolygonDECOperators)},
+      [this]() {
+        if (!computeOnCompactCopy(polygonDECOperatorsQ)) computePolygonDECOperators();
+      },
+      quantities, cacheMutex};
 
   // de Goes et al.'s stabilisation weight λ.
   const double polygonLambda = 1.0;

@@ -37,12 +37,11 @@ public:
 
 protected:
   virtual void computeDECOperators();
-  DependentQuantity DECOperatorsQ{[this]() { computeDECOperators(); },
-                                  [this]() {
-                                    for (RealSparse* m : {MESHQ_INTRINSIC_QUANTITIES(MESHQ_ADDRESS_IF_DECOperators)})
-                                      *m = RealSparse();
-                                  },
-                                  quantities, cacheMutex};
+  DependentQuantityGroup<RealSparse> DECOperatorsQ{{MESHQ_INTRINSIC_QUANTITIES(MESHQ_ADDRESS_IF_DECOperators)},
+                                                  [this]() {
+                                                    if (!computeOnCompactCopy(DECOperatorsQ)) computeDECOperators();
+                                                  },
+                                                  quantities, cacheMutex};
 };
 
 } // namespace surface

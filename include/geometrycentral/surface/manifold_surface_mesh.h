@@ -31,6 +31,46 @@ public:
 
   bool hasBoundary() override { return nBoundaryLoops() > 0; }
 
+  // ---- Mutation (docs/MUTATION.md), besides SurfaceMesh::flip() and compress(). Handles and
+  // containers stay valid; new vertices get the containers' default (position (0, 0, 0)).
+
+  // Adds a vertex on the edge, raising the degree of its faces by one. Returns the halfedge along
+  // the old edge's direction whose tail is the new vertex, with he.edge().halfedge() == he.
+  Halfedge insertVertexAlongEdge(Edge e);
+  // Splits the edge and the triangles beside it. Returns the halfedge leaving the new vertex in
+  // the direction of e.halfedge().
+  Halfedge splitEdgeTriangular(Edge e);
+  // Adds a vertex inside the face and connects it to every corner. Returns the new vertex.
+  Vertex insertVertex(Face f);
+  // Splits the face of heA and heB (same face, different non-adjacent tails) along a new edge
+  // from heA.vertex() to heB.vertex(); returns its halfedge leaving heA.vertex(), whose twin's face
+  // is the new face.
+  Halfedge connectVertices(Halfedge heA, Halfedge heB);
+  // Cuts the mesh along an interior edge, leaving two boundary edges (a new boundary loop, or
+  // merged loops). Returns the halfedges where e.halfedge() and its twin were.
+  std::tuple<Halfedge, Halfedge> separateEdge(Edge e);
+  // Collapses the edge of a triangle mesh; returns the surviving vertex, or Vertex() when the
+  // collapse would make the mesh non-manifold (the mesh is then unchanged).
+  Vertex collapseEdgeTriangular(Edge e);
+  // Removes the vertex and its edges, leaving one face (a boundary vertex keeps a boundary edge);
+  // returns it, or Face() when that is impossible (the mesh is then unchanged).
+  Face removeVertex(Vertex v);
+  // Mirrors the edge: its halfedges exchange sides. Returns e.halfedge().
+  Halfedge switchHalfedgeSides(Edge e);
+  // Removes an interior edge, merging its two faces; returns the merged face, or Face() when
+  // impossible (the same face on both sides).
+  Face removeEdge(Edge e);
+  // Removes a face with edges on the boundary, growing the hole; false when impossible (ears, a
+  // whole component).
+  bool removeFaceAlongBoundary(Face f);
+  // Fan-triangulates a face from f.halfedge().vertex(); returns all resulting faces (f first).
+  std::vector<Face> triangulate(Face f);
+
+  // No-ops: a manifold mesh is edge-manifold, vertex-manifold and oriented.
+  void separateNonmanifoldEdges() override {}
+  VertexData<Vertex> separateNonmanifoldVertices() override;
+  void greedilyOrientFaces() override {}
+
   std::unique_ptr<ManifoldSurfaceMesh> copy() const;
   std::unique_ptr<SurfaceMesh> copyToSurfaceMesh() const override;
 

@@ -23,6 +23,7 @@
 #include <Eigen/Core>
 
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <list>
 #include <memory>
@@ -68,18 +69,21 @@ public:
   size_t nFaces() const { return nFacesCount; }
   size_t nBoundaryLoops() const { return nBoundaryLoopsCount; } // 0 on general meshes
 
-  // Buffer sizes (what MeshData allocates); equal to the counts after construction.
+  // Buffer sizes (what MeshData allocates); equal to the counts after construction and after
+  // compress(). Insertions grow them geometrically (doubling), so MeshData follows in amortised O(1).
+  // Faces and boundary loops share one buffer: faces fill it from the front, loops from the back.
   size_t nHalfedgesCapacity() const { return heNextArr.size(); }
   size_t nCornersCapacity() const { return heNextArr.size(); } // corners share the halfedge buffers
   size_t nVerticesCapacity() const { return vHalfedgeArr.size(); }
   size_t nEdgesCapacity() const { return nEdgesCapacityCount; }
-  size_t nFacesCapacity() const { return nFacesFillCount; }
-  size_t nBoundaryLoopsCapacity() const { return nBoundaryLoopsFillCount; }
-  // 1 + the largest raw index in use.
-  size_t halfedgeIndexSize() const { return heNextArr.size(); }
-  size_t cornerIndexSize() const { return heNextArr.size(); }
-  size_t vertexIndexSize() const { return vHalfedgeArr.size(); }
-  size_t edgeIndexSize() const { return nEdgesCapacityCount; }
+  size_t nFacesCapacity() const { return fHalfedgeArr.size() - nBoundaryLoopsFillCount; }
+  size_t nBoundaryLoopsCapacity() const { return fHalfedgeArr.size() - nFacesFillCount; }
+  // 1 + the largest raw index ever used since construction or the last compress() (dead slots
+  // included); ranges scan [0, indexSize).
+  size_t halfedgeIndexSize() const { return nHalfedgesFillCount; }
+  size_t cornerIndexSize() const { return nHalfedgesFillCount; }
+  size_t vertexIndexSize() const { return nVerticesFillCount; }
+  size_t edgeIndexSize() const { return nEdgesFillCount; }
   size_t faceIndexSize() const { return nFacesFillCount; }
   size_t boundaryLoopIndexSize() const { return nBoundaryLoopsFillCount; }
 
@@ -148,10 +152,59 @@ public:
   // Exhaustive invariant check; throws std::logic_error naming the first broken invariant.
   void validateConnectivity();
 
-  bool isCompressed() const { return true; } // no mutation yet, so always compressed
+  // ---- Mutation (docs/MUTATION.md). Every edit keeps element handles and MeshData containers
+  // valid: new elements get fresh slots (containers fill them with their default), removed ones
+  // become dead slots that iteration skips. Any edit clears isCompressed(); compress() renumbers
+  // the live elements densely, keeping their relative order, permutes every container and
+  // invalidates handles. Geometry caches do not follow by themselves: call refreshQuantities().
 
+  // True when no element was added or removed since construction or the last compress(): raw
+  // indices are then dense and the buffers exactly as large as the counts.
+  bool isCompressed() const { return isCompressedFlag; }
+  void compress();
+
+  // Rotates a triangle–triangle edge inside its diamond: the edge (a, b) between faces (a, b, c)
+  // and (b, a, d) becomes (c, d). Returns false and changes nothing when the edge is a boundary
+  // edge, non-manifold, not between two triangles, has an endpoint of degree 1, or — with
+  // preventSelfEdges — when c == d. Creates no element and keeps the mesh compressed. The rotation
+  // is counter-clockwise seen from the front (the reference's header says clockwise; its code and
+  // this one rotate counter-clockwise).
+  bool flip(Edge e, bool preventSelfEdges = true);
+  // General meshes only (a manifold mesh throws): reverses the face's orientation.
+  void invertOrientation(Face f);
+  // General meshes only: a second face on the same vertices and edges; returns it.
+  Face duplicateFace(Face f);
+  // General meshes only: moves the two given halfedges of one edge onto a new edge of their own
+  // (returns it; the edge itself when they are its only halfedges).
+  Edge separateToNewEdge(Halfedge heA, Halfedge heB);
+  // Splits every non-manifold edge so that each edge has at most two halfedges (no-op on M).
+  virtual void separateNonmanifoldEdges();
+  // Gives each edge-connected fan of faces around a vertex its own vertex; the mesh must be
+  // edge-manifold. Returns, per vertex after the split, the vertex it came from (no-op on M).
+  virtual VertexData<Vertex> separateNonmanifoldVertices();
+  // Inverts faces so that maximal edge-connected sets of faces are consistently oriented (no-op on M).
+  virtual void greedilyOrientFaces();
+
+  // Callbacks that keep containers valid under mutation (MeshData registers itself in these).
+  // Expand: the element buffer grew to the given size. Permute (at compress()): new slot i takes
+  // old slot p[i]; p.size() is the new buffer size. Corner data follows the halfedge lists,
+  // boundary-loop data the face expansion list.
+  std::list<std::function<void(size_t)>> vertexExpandCallbackList;
+  std::list<std::function<void(size_t)>> faceExpandCallbackList;
+  std::list<std::function<void(size_t)>> edgeExpandCallbackList;
+  std::list<std::function<void(size_t)>> halfedgeExpandCallbackList;
+  std::list<std::function<void(const std::vector<size_t>&)>> vertexPermuteCallbackList;
+  std::list<std::function<void(const std::vector<size_t>&)>> facePermuteCallbackList;
+  std::list<std::function<void(const std::vector<size_t>&)>> edgePermuteCallbackList;
+  std::list<std::function<void(const std::vector<size_t>&)>> halfedgePermuteCallbackList;
+  std::list<std::function<void(const std::vector<size_t>&)>> boundaryLoopPermuteCallbackList;
+  std::list<std::function<void()>> compressCallbackList;
   // Callbacks run when the mesh is destroyed (MeshData detaches itself through these).
   std::list<std::function<void()>> meshDeleteCallbackList;
+
+  // meshq extension: a counter raised by every edit (connectivity only), so that derived data can
+  // tell whether it is stale.
+  uint64_t modificationTick() const { return modificationTickCount; }
 
   // ---- Raw connectivity arrays, read-only, for kernels that sweep contiguous memory.
   // Indexed by raw halfedge index. On a manifold mesh edge / sibling / orientation are implicit
@@ -169,6 +222,36 @@ protected:
   SurfaceMesh(bool useImplicitTwin); // empty mesh, filled by a subclass or copy()
 
   void copyArraysTo(SurfaceMesh& target) const;
+
+  // ---- Element storage for mutation (src/mesh/mesh_storage.cpp). New elements take the next
+  // fill slot, growing the buffers geometrically and running the expand callbacks; their
+  // connectivity entries are INVALID_IND until the caller sets them.
+  Vertex getNewVertex();
+  Halfedge getNewHalfedge(bool isInterior); // general meshes only
+  Edge getNewEdge();                        // general meshes only
+  // Two halfedges (h, h + 1) and their edge. On M they are each other's twins; on G the pair is a
+  // sibling cycle of the new edge with h.orientation() true. onBoundary: h + 1 is exterior (M).
+  Halfedge getNewEdgeTriple(bool onBoundary);
+  Face getNewFace();
+  BoundaryLoop getNewBoundaryLoop();
+  void expandFaceStorage(); // doubles the shared face / boundary-loop buffer
+  // Mark elements dead and update the counts (the caller has unlinked them).
+  void deleteElement(Vertex v);
+  void deleteElement(Halfedge h); // general meshes only
+  void deleteElement(Edge e);     // general meshes only; on M deleteEdgeTriple
+  void deleteEdgeTriple(Edge e);  // M: the edge and both its halfedges
+  void deleteElement(Face f);
+  void deleteElement(BoundaryLoop bl);
+  void markModified() {
+    modificationTickCount++;
+    isCompressedFlag = false;
+  }
+  // General meshes: vertex outgoing / incoming lists (kept in halfedge-index order, as after
+  // construction) and edge sibling cycles. O(vertex degree) and O(edge degree).
+  void addToVertexLists(Halfedge h);
+  void removeFromVertexLists(Halfedge h);
+  void addToSiblingCycle(Halfedge h, Edge e); // sets edge and orientation, links after e.halfedge()
+  void removeFromSiblingCycle(Halfedge h);    // re-points the edge's halfedge() if needed
   // The one general-mesh construction, for each polygon source of src/mesh/polygon_source.h.
   template <typename Polygons>
   void buildGeneral(const Polygons& polygons);
@@ -193,14 +276,21 @@ protected:
 
   bool useImplicitTwinFlag;
   size_t nHalfedgesCount = 0;
+  size_t nHalfedgesFillCount = 0;
   size_t nInteriorHalfedgesCount = 0;
   size_t nVerticesCount = 0;
+  size_t nVerticesFillCount = 0;
   size_t nEdgesCount = 0;
+  size_t nEdgesFillCount = 0;
   size_t nEdgesCapacityCount = 0;
   size_t nFacesCount = 0;
   size_t nFacesFillCount = 0;
   size_t nBoundaryLoopsCount = 0;
   size_t nBoundaryLoopsFillCount = 0;
+  bool isCompressedFlag = true;
+  uint64_t modificationTickCount = 0;
+  // Sets the fill counts to the counts (construction and compress(): dense, tight buffers).
+  void setFillCountsToCounts();
 
   size_t boundaryLoopIndToFaceInd(size_t bl) const { return fHalfedgeArr.size() - 1 - bl; }
   size_t faceIndToBoundaryLoopInd(size_t f) const { return fHalfedgeArr.size() - 1 - f; }

@@ -506,6 +506,33 @@ inline bool elementIsLive<surface::BoundaryLoop>(const surface::SurfaceMesh* m, 
 }
 
 template <>
+inline std::list<std::function<void(size_t)>>& expandCallbackList<surface::Vertex>(surface::SurfaceMesh* m) { return m->vertexExpandCallbackList; }
+template <>
+inline std::list<std::function<void(size_t)>>& expandCallbackList<surface::Halfedge>(surface::SurfaceMesh* m) { return m->halfedgeExpandCallbackList; }
+template <>
+inline std::list<std::function<void(size_t)>>& expandCallbackList<surface::Corner>(surface::SurfaceMesh* m) { return m->halfedgeExpandCallbackList; }
+template <>
+inline std::list<std::function<void(size_t)>>& expandCallbackList<surface::Edge>(surface::SurfaceMesh* m) { return m->edgeExpandCallbackList; }
+template <>
+inline std::list<std::function<void(size_t)>>& expandCallbackList<surface::Face>(surface::SurfaceMesh* m) { return m->faceExpandCallbackList; }
+template <>
+inline std::list<std::function<void(size_t)>>& expandCallbackList<surface::BoundaryLoop>(surface::SurfaceMesh* m) { return m->faceExpandCallbackList; }
+
+using PermuteCallbacks = std::list<std::function<void(const std::vector<size_t>&)>>;
+template <>
+inline PermuteCallbacks& permuteCallbackList<surface::Vertex>(surface::SurfaceMesh* m) { return m->vertexPermuteCallbackList; }
+template <>
+inline PermuteCallbacks& permuteCallbackList<surface::Halfedge>(surface::SurfaceMesh* m) { return m->halfedgePermuteCallbackList; }
+template <>
+inline PermuteCallbacks& permuteCallbackList<surface::Corner>(surface::SurfaceMesh* m) { return m->halfedgePermuteCallbackList; }
+template <>
+inline PermuteCallbacks& permuteCallbackList<surface::Edge>(surface::SurfaceMesh* m) { return m->edgePermuteCallbackList; }
+template <>
+inline PermuteCallbacks& permuteCallbackList<surface::Face>(surface::SurfaceMesh* m) { return m->facePermuteCallbackList; }
+template <>
+inline PermuteCallbacks& permuteCallbackList<surface::BoundaryLoop>(surface::SurfaceMesh* m) { return m->boundaryLoopPermuteCallbackList; }
+
+template <>
 inline std::string typeShortName<surface::Vertex>() { return "v"; }
 template <>
 inline std::string typeShortName<surface::Halfedge>() { return "he"; }

@@ -30,6 +30,25 @@ namespace geometrycentral {
 template <typename E, typename T>
 class MeshData;
 
+// On a mesh with dead elements (edited, not compressed) a geometry computes each quantity on a
+// compressed copy of the mesh and carries the result back: CompactMeshMaps holds, per element
+// kind, the edited mesh's raw index of each of the copy's elements (base_geometry_interface.h).
+struct CompactMeshMaps;
+// Sets `mine` to `compact` carried back to the edited mesh: MeshData slot by slot through the
+// maps (dead slots take the container default), matrices and scalars as they are (they are
+// indexed densely already).
+template <typename E, typename T>
+void adoptBuffer(MeshData<E, T>& mine, const MeshData<E, T>& compact, const CompactMeshMaps& maps);
+template <typename T>
+void adoptBuffer(Eigen::SparseMatrix<T>& mine, const Eigen::SparseMatrix<T>& compact, const CompactMeshMaps&) {
+  mine = compact;
+}
+inline void adoptBuffer(double& mine, const double& compact, const CompactMeshMaps&) { mine = compact; }
+template <typename T>
+void adoptBuffer(std::shared_ptr<T>& mine, const std::shared_ptr<T>& compact, const CompactMeshMaps&) {
+  mine = compact;
+}
+
 class DependentQuantity {
 public:
   DependentQuantity(std::function<void()> evaluate, std::function<void()> clear,
@@ -75,6 +94,8 @@ public:
   std::function<void()> clearFunc;
   // Runs the compute function; DependentQuantityD restores the buffer when it throws.
   virtual void evaluate() { evaluateFunc(); }
+  // Takes the value of the same quantity of a geometry on the compressed copy (see adoptBuffer).
+  virtual void adoptFrom(const DependentQuantity& compact, const CompactMeshMaps& maps) = 0;
   std::recursive_mutex* cacheMutex;
   std::atomic<bool> computed{false};
   int requireCount = 0;
@@ -124,6 +145,10 @@ public:
         dataBuffer(buffer) {}
   D* dataBuffer;
 
+  void adoptFrom(const DependentQuantity& compact, const CompactMeshMaps& maps) override {
+    adoptBuffer(*dataBuffer, *static_cast<const DependentQuantityD<D>&>(compact).dataBuffer, maps);
+  }
+
   void evaluate() override {
     if (!clearable) {
       evaluateFunc();
@@ -140,11 +165,35 @@ public:
   }
 };
 
+// A node that computes several buffers of one type at once (the DEC operator groups); clearing
+// empties them all.
+template <typename D>
+class DependentQuantityGroup : public DependentQuantity {
+public:
+  DependentQuantityGroup(std::vector<D*> buffers, std::function<void()> evaluate,
+                         std::vector<DependentQuantity*>& registry, std::recursive_mutex& mutex)
+      : DependentQuantity(
+            std::move(evaluate),
+            [this]() {
+              for (D* b : members) clearQuantityBuffer(*b);
+            },
+            registry, mutex),
+        members(std::move(buffers)) {}
+  std::vector<D*> members;
+
+  void adoptFrom(const DependentQuantity& compact, const CompactMeshMaps& maps) override {
+    const auto& other = static_cast<const DependentQuantityGroup<D>&>(compact);
+    for (size_t k = 0; k < members.size(); k++) adoptBuffer(*members[k], *other.members[k], maps);
+  }
+};
+
 } // namespace geometrycentral
 
 // Declares a managed quantity inside a geometry class: the public member `name`, the public
 // require##Name() / unrequire##Name(), the protected node `name##Q` and the protected virtual
-// compute##Name(), which fills `name` (calling ensureHave() on the nodes it depends on).
+// compute##Name(), which fills `name` (calling ensureHave() on the nodes it depends on). On a mesh
+// that is not compressed the node takes its value from the geometry's compressed copy instead
+// (BaseGeometryInterface::computeOnCompactCopy).
 // Type must be a single token or an alias (no commas).
 #define GC_DECLARE_QUANTITY(Type, name, Name) GC_DECLARE_QUANTITY_IMPL(Type, name, Name, )
 // Same, with compute##Name() pure virtual: a quantity each realization must provide.
@@ -157,8 +206,11 @@ public:                                                                         
   void unrequire##Name() { name##Q.unrequire(); }                                                                      \
                                                                                                                        \
 protected:                                                                                                             \
-  ::geometrycentral::DependentQuantityD<Type> name##Q{&name, [this]() { this->compute##Name(); }, quantities,         \
-                                                      cacheMutex};                                                     \
+  ::geometrycentral::DependentQuantityD<Type> name##Q{&name,                                                          \
+                                                      [this]() {                                                       \
+                                                        if (!this->computeOnCompactCopy(name##Q)) this->compute##Name(); \
+                                                      },                                                               \
+                                                      quantities, cacheMutex};                                         \
   virtual void compute##Name() pureSpecifier;                                                                          \
                                                                                                                        \
 public:

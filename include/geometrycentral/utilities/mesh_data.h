@@ -20,6 +20,7 @@
 #include <stdexcept>
 #include <type_traits>
 #include <utility>
+#include <vector>
 
 namespace geometrycentral {
 
@@ -34,6 +35,11 @@ template <typename E>
 bool elementIsLive(const typename E::ParentMeshT* mesh, size_t rawIndex); // live data slot (corners: interior)
 template <typename E>
 std::string typeShortName(); // "v", "he", "c", "e", "f", "bl"
+// The mesh's callback lists that keep a container of E valid under mutation.
+template <typename E>
+std::list<std::function<void(size_t)>>& expandCallbackList(typename E::ParentMeshT* mesh);
+template <typename E>
+std::list<std::function<void(const std::vector<size_t>&)>>& permuteCallbackList(typename E::ParentMeshT* mesh);
 
 template <typename E, typename T>
 class MeshData {
@@ -202,8 +208,28 @@ protected:
   DATA_T data;
 
 private:
+  // Three callbacks on the mesh: expansion (new slots take the default; the buffer grows to the
+  // element capacity, never shrinks), permutation at compress(), and the mesh's destruction
+  // (detaches: size 0, no mesh).
   void registerWithMesh() {
     if (mesh == nullptr) return;
+    auto& expandList = expandCallbackList<E>(mesh);
+    expandList.push_front([this](size_t) {
+      const Eigen::Index oldSize = data.size(), newSize = Eigen::Index(elementCapacity<E>(mesh));
+      if (newSize <= oldSize) return;
+      data.conservativeResize(newSize);
+      for (Eigen::Index i = oldSize; i < newSize; i++) data[i] = defaultValue;
+    });
+    expandCallback = expandList.begin();
+    auto& permuteList = permuteCallbackList<E>(mesh);
+    permuteList.push_front([this](const std::vector<size_t>& newToOld) {
+      DATA_T permuted(Eigen::Index(newToOld.size()));
+      for (size_t i = 0; i < newToOld.size(); i++) {
+        permuted[Eigen::Index(i)] = newToOld[i] == INVALID_IND ? defaultValue : data[Eigen::Index(newToOld[i])];
+      }
+      data.swap(permuted);
+    });
+    permuteCallback = permuteList.begin();
     mesh->meshDeleteCallbackList.push_front([this]() {
       mesh = nullptr;
       data.resize(0);
@@ -213,9 +239,15 @@ private:
     registered = true;
   }
   void deregisterFromMesh() {
-    if (mesh != nullptr && registered) mesh->meshDeleteCallbackList.erase(deleteCallback);
+    if (mesh != nullptr && registered) {
+      expandCallbackList<E>(mesh).erase(expandCallback);
+      permuteCallbackList<E>(mesh).erase(permuteCallback);
+      mesh->meshDeleteCallbackList.erase(deleteCallback);
+    }
     registered = false;
   }
+  std::list<std::function<void(size_t)>>::iterator expandCallback;
+  std::list<std::function<void(const std::vector<size_t>&)>>::iterator permuteCallback;
   std::list<std::function<void()>>::iterator deleteCallback;
   bool registered = false;
 };
