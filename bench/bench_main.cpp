@@ -10,6 +10,7 @@
 
 #include "bench_cases.h"
 #include "bench_meshes.h"
+#include "mutation_cases.h"
 #include "solver_cases.h"
 
 #ifdef MESHQ_BENCH_MESHQ
@@ -92,6 +93,7 @@ int main(int argc, char** argv) {
   for (const std::string& mesh : s.meshes) {
     bench::registerMeshBenchmarks(mesh);
     bench::registerSolverBenchmarks(mesh);
+    bench::registerMutationBenchmarks(mesh);
 #ifdef MESHQ_BENCH_MESHQ
     if (s.bareBaselines) {
       bench::registerBareBenchmarks(mesh);

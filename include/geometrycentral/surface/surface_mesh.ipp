@@ -506,31 +506,31 @@ inline bool elementIsLive<surface::BoundaryLoop>(const surface::SurfaceMesh* m, 
 }
 
 template <>
-inline std::list<std::function<void(size_t)>>& expandCallbackList<surface::Vertex>(surface::SurfaceMesh* m) { return m->vertexExpandCallbackList; }
+inline std::list<std::function<void(size_t)>>& getExpandCallbackList<surface::Vertex>(surface::SurfaceMesh* m) { return m->vertexExpandCallbackList; }
 template <>
-inline std::list<std::function<void(size_t)>>& expandCallbackList<surface::Halfedge>(surface::SurfaceMesh* m) { return m->halfedgeExpandCallbackList; }
+inline std::list<std::function<void(size_t)>>& getExpandCallbackList<surface::Halfedge>(surface::SurfaceMesh* m) { return m->halfedgeExpandCallbackList; }
 template <>
-inline std::list<std::function<void(size_t)>>& expandCallbackList<surface::Corner>(surface::SurfaceMesh* m) { return m->halfedgeExpandCallbackList; }
+inline std::list<std::function<void(size_t)>>& getExpandCallbackList<surface::Corner>(surface::SurfaceMesh* m) { return m->halfedgeExpandCallbackList; }
 template <>
-inline std::list<std::function<void(size_t)>>& expandCallbackList<surface::Edge>(surface::SurfaceMesh* m) { return m->edgeExpandCallbackList; }
+inline std::list<std::function<void(size_t)>>& getExpandCallbackList<surface::Edge>(surface::SurfaceMesh* m) { return m->edgeExpandCallbackList; }
 template <>
-inline std::list<std::function<void(size_t)>>& expandCallbackList<surface::Face>(surface::SurfaceMesh* m) { return m->faceExpandCallbackList; }
+inline std::list<std::function<void(size_t)>>& getExpandCallbackList<surface::Face>(surface::SurfaceMesh* m) { return m->faceExpandCallbackList; }
 template <>
-inline std::list<std::function<void(size_t)>>& expandCallbackList<surface::BoundaryLoop>(surface::SurfaceMesh* m) { return m->faceExpandCallbackList; }
+inline std::list<std::function<void(size_t)>>& getExpandCallbackList<surface::BoundaryLoop>(surface::SurfaceMesh* m) { return m->faceExpandCallbackList; }
 
 using PermuteCallbacks = std::list<std::function<void(const std::vector<size_t>&)>>;
 template <>
-inline PermuteCallbacks& permuteCallbackList<surface::Vertex>(surface::SurfaceMesh* m) { return m->vertexPermuteCallbackList; }
+inline PermuteCallbacks& getPermuteCallbackList<surface::Vertex>(surface::SurfaceMesh* m) { return m->vertexPermuteCallbackList; }
 template <>
-inline PermuteCallbacks& permuteCallbackList<surface::Halfedge>(surface::SurfaceMesh* m) { return m->halfedgePermuteCallbackList; }
+inline PermuteCallbacks& getPermuteCallbackList<surface::Halfedge>(surface::SurfaceMesh* m) { return m->halfedgePermuteCallbackList; }
 template <>
-inline PermuteCallbacks& permuteCallbackList<surface::Corner>(surface::SurfaceMesh* m) { return m->halfedgePermuteCallbackList; }
+inline PermuteCallbacks& getPermuteCallbackList<surface::Corner>(surface::SurfaceMesh* m) { return m->halfedgePermuteCallbackList; }
 template <>
-inline PermuteCallbacks& permuteCallbackList<surface::Edge>(surface::SurfaceMesh* m) { return m->edgePermuteCallbackList; }
+inline PermuteCallbacks& getPermuteCallbackList<surface::Edge>(surface::SurfaceMesh* m) { return m->edgePermuteCallbackList; }
 template <>
-inline PermuteCallbacks& permuteCallbackList<surface::Face>(surface::SurfaceMesh* m) { return m->facePermuteCallbackList; }
+inline PermuteCallbacks& getPermuteCallbackList<surface::Face>(surface::SurfaceMesh* m) { return m->facePermuteCallbackList; }
 template <>
-inline PermuteCallbacks& permuteCallbackList<surface::BoundaryLoop>(surface::SurfaceMesh* m) { return m->boundaryLoopPermuteCallbackList; }
+inline PermuteCallbacks& getPermuteCallbackList<surface::BoundaryLoop>(surface::SurfaceMesh* m) { return m->boundaryLoopPermuteCallbackList; }
 
 template <>
 inline std::string typeShortName<surface::Vertex>() { return "v"; }

@@ -37,9 +37,9 @@ template <typename E>
 std::string typeShortName(); // "v", "he", "c", "e", "f", "bl"
 // The mesh's callback lists that keep a container of E valid under mutation.
 template <typename E>
-std::list<std::function<void(size_t)>>& expandCallbackList(typename E::ParentMeshT* mesh);
+std::list<std::function<void(size_t)>>& getExpandCallbackList(typename E::ParentMeshT* mesh);
 template <typename E>
-std::list<std::function<void(const std::vector<size_t>&)>>& permuteCallbackList(typename E::ParentMeshT* mesh);
+std::list<std::function<void(const std::vector<size_t>&)>>& getPermuteCallbackList(typename E::ParentMeshT* mesh);
 
 template <typename E, typename T>
 class MeshData {
@@ -213,7 +213,7 @@ private:
   // (detaches: size 0, no mesh).
   void registerWithMesh() {
     if (mesh == nullptr) return;
-    auto& expandList = expandCallbackList<E>(mesh);
+    auto& expandList = getExpandCallbackList<E>(mesh);
     expandList.push_front([this](size_t) {
       const Eigen::Index oldSize = data.size(), newSize = Eigen::Index(elementCapacity<E>(mesh));
       if (newSize <= oldSize) return;
@@ -221,7 +221,7 @@ private:
       for (Eigen::Index i = oldSize; i < newSize; i++) data[i] = defaultValue;
     });
     expandCallback = expandList.begin();
-    auto& permuteList = permuteCallbackList<E>(mesh);
+    auto& permuteList = getPermuteCallbackList<E>(mesh);
     permuteList.push_front([this](const std::vector<size_t>& newToOld) {
       DATA_T permuted(Eigen::Index(newToOld.size()));
       for (size_t i = 0; i < newToOld.size(); i++) {
@@ -240,8 +240,8 @@ private:
   }
   void deregisterFromMesh() {
     if (mesh != nullptr && registered) {
-      expandCallbackList<E>(mesh).erase(expandCallback);
-      permuteCallbackList<E>(mesh).erase(permuteCallback);
+      getExpandCallbackList<E>(mesh).erase(expandCallback);
+      getPermuteCallbackList<E>(mesh).erase(permuteCallback);
       mesh->meshDeleteCallbackList.erase(deleteCallback);
     }
     registered = false;
