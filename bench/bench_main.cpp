@@ -98,6 +98,7 @@ int main(int argc, char** argv) {
     if (s.bareBaselines) {
       bench::registerBareBenchmarks(mesh);
       bench::registerBareSolverBenchmarks(mesh);
+      bench::registerBareMutationBenchmarks(mesh);
     }
     bench::registerMachineCeilingBenchmarks(mesh);
 #endif

@@ -4,6 +4,7 @@
 #include "bench_support.h"
 #include "quantity_cases.h"
 
+#include <algorithm>
 #include <memory>
 #include <random>
 #include <stdexcept>
@@ -17,13 +18,10 @@ std::unique_ptr<ManifoldSurfaceMesh> freshCopy(const std::string& meshName) {
   return mesh->copy();
 }
 
-// n edge indices drawn uniformly from [0, nEdges), the same for both libraries.
-std::vector<size_t> randomEdges(size_t nEdges, size_t n, unsigned seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_int_distribution<size_t> pick(0, nEdges - 1);
-  std::vector<size_t> out(n);
-  for (size_t& e : out) e = pick(rng);
-  return out;
+// The counts on spot × 4 (2.25M edges); at most one edit per edge on smaller meshes, a
+// fifth of that for collapses.
+size_t editCount(const ManifoldSurfaceMesh& mesh, size_t count, size_t edgesPerEdit) {
+  return std::min(count, mesh.nEdges() / edgesPerEdit);
 }
 
 size_t splitAll(ManifoldSurfaceMesh& mesh, const std::vector<size_t>& edges) {
@@ -53,12 +51,20 @@ std::vector<std::vector<size_t>> quadPolygons(ManifoldSurfaceMesh& mesh) {
 
 } // namespace
 
+std::vector<size_t> randomEdges(size_t nEdges, size_t n, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_int_distribution<size_t> pick(0, nEdges - 1);
+  std::vector<size_t> out(n);
+  for (size_t& e : out) e = pick(rng);
+  return out;
+}
+
 void registerMutationBenchmarks(const std::string& meshName) {
   const std::string suffix = "/" + meshName;
   addBenchmark("mutation/flip" + suffix, [=](benchmark::State& state) {
     for (auto _ : state) {
       std::unique_ptr<ManifoldSurfaceMesh> mesh = freshCopy(meshName);
-      const std::vector<size_t> edges = randomEdges(mesh->nEdges(), mesh->nEdges(), 1);
+      const std::vector<size_t> edges = randomEdges(mesh->nEdges(), editCount(*mesh, 1000000, 1), 1);
       size_t flipped = 0;
       timeIteration(state, [&] {
         for (size_t e : edges) flipped += mesh->flip(mesh->edge(e)) ? 1 : 0;
@@ -70,7 +76,7 @@ void registerMutationBenchmarks(const std::string& meshName) {
   addBenchmark("mutation/split" + suffix, [=](benchmark::State& state) {
     for (auto _ : state) {
       std::unique_ptr<ManifoldSurfaceMesh> mesh = freshCopy(meshName);
-      const std::vector<size_t> edges = randomEdges(mesh->nEdges(), mesh->nEdges(), 2);
+      const std::vector<size_t> edges = randomEdges(mesh->nEdges(), editCount(*mesh, 1000000, 1), 2);
       size_t split = 0;
       timeIteration(state, [&] { split = splitAll(*mesh, edges); });
       state.counters["edits"] = double(edges.size());
@@ -81,7 +87,7 @@ void registerMutationBenchmarks(const std::string& meshName) {
   addBenchmark("mutation/collapse" + suffix, [=](benchmark::State& state) {
     for (auto _ : state) {
       std::unique_ptr<ManifoldSurfaceMesh> mesh = freshCopy(meshName);
-      const std::vector<size_t> edges = randomEdges(mesh->nEdges(), mesh->nEdges() / 8, 3);
+      const std::vector<size_t> edges = randomEdges(mesh->nEdges(), editCount(*mesh, 200000, 5), 3);
       size_t collapsed = 0;
       timeIteration(state, [&] {
         for (size_t e : edges) {
@@ -96,8 +102,8 @@ void registerMutationBenchmarks(const std::string& meshName) {
   addBenchmark("mutation/compress" + suffix, [=](benchmark::State& state) {
     for (auto _ : state) {
       std::unique_ptr<ManifoldSurfaceMesh> mesh = freshCopy(meshName);
-      splitAll(*mesh, randomEdges(mesh->nEdges(), mesh->nEdges(), 2));
-      const std::vector<size_t> edges = randomEdges(mesh->nEdges(), mesh->nEdges() / 8, 3);
+      splitAll(*mesh, randomEdges(mesh->nEdges(), editCount(*mesh, 1000000, 1), 2));
+      const std::vector<size_t> edges = randomEdges(mesh->nEdges(), editCount(*mesh, 200000, 5), 3);
       for (size_t e : edges) {
         Edge edge = mesh->edge(e);
         if (!edge.isDead()) mesh->collapseEdgeTriangular(edge);

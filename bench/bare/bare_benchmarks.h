@@ -7,11 +7,13 @@
 //   bare-read/{obj,ply}-manifold   bare parse + bare construction
 //   bare-quantity/<name>           the bare kernel, single-threaded; the counter relDiffToMeshq
 //                                  is its result's relative difference to meshq's quantity
+//   bare-mutation/{flip,split}     the index updates on plain arrays (bare_mutation.cpp)
 
 #include <string>
 
 namespace bench {
 
 void registerBareBenchmarks(const std::string& meshName);
+void registerBareMutationBenchmarks(const std::string& meshName);
 
 } // namespace bench

@@ -496,16 +496,22 @@ std::unique_ptr<ManifoldSurfaceMesh> SurfaceMesh::toManifoldMesh() {
     throw std::runtime_error("toManifoldMesh: the mesh is not " +
                              std::string(!isManifold() ? "manifold" : "consistently oriented"));
   }
-  // Side s of face f is halfedge fHalfedge(f) + s on a general mesh; its glued side is its sibling.
+  // Side s of face f is the s-th halfedge from f.halfedge() (the order of getFaceVertexList); its
+  // glued side is its sibling. Faces are numbered densely (the mesh may have dead slots).
+  FaceData<size_t> faceIndex = getFaceIndices();
+  HalfedgeData<size_t> sideIndex(*this, INVALID_IND);
+  for (Face f : faces()) {
+    size_t side = 0;
+    for (Halfedge h : f.adjacentHalfedges()) sideIndex[h] = side++;
+  }
   std::vector<std::vector<std::tuple<size_t, size_t>>> twins(nFaces());
   for (Face f : faces()) {
     for (Halfedge h : f.adjacentHalfedges()) {
       Halfedge s = h.sibling();
       if (s == h) {
-        twins[f.getIndex()].emplace_back(INVALID_IND, INVALID_IND);
+        twins[faceIndex[f]].emplace_back(INVALID_IND, INVALID_IND);
       } else {
-        size_t g = s.face().getIndex();
-        twins[f.getIndex()].emplace_back(g, s.getIndex() - fHalfedgeArr[g]);
+        twins[faceIndex[f]].emplace_back(faceIndex[s.face()], sideIndex[s]);
       }
     }
   }
