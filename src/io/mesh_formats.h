@@ -24,6 +24,8 @@
 
 namespace geometrycentral {
 namespace surface {
+class PlyData;               // geometrycentral/surface/rich_surface_mesh_data.h
+enum class PlyDataFormat;
 namespace io {
 
 // A whole file (or stream) in memory; a FreshBuffer, so that a large file is read into pages
@@ -127,6 +129,15 @@ void readPly(const char* data, size_t size, const std::string& source, FlatSoup&
              PropertyList* vertexProps = nullptr, PropertyList* faceProps = nullptr);
 void readPly(const char* data, size_t size, const std::string& source, SimplePolygonMesh& out,
              PropertyList* vertexProps = nullptr, PropertyList* faceProps = nullptr);
+// Every element and property of a PLY file, in file order, with the readPly checks; ASCII
+// integers must also fit their declared types. Behind PlyData(file / stream).
+void readPlyData(const char* data, size_t size, const std::string& source, PlyData& out);
+// The same on a buffer read by readWholeFile / readWholeStream, with parseFileBuffer's handling of
+// an input whose reading stopped early.
+void readPlyData(const FileBuffer& buffer, const std::string& source, PlyData& out);
+// Writes `data` (checked first: names, value counts, values that fit their types, finite values in
+// ASCII); ASCII values are printed in their shortest round-trip form. Behind PlyData::write.
+void writePlyData(const PlyData& data, std::ostream& out, PlyDataFormat format);
 // OFF and its COFF / NOFF / STOFF variants (extra per-vertex and per-face columns are ignored).
 void readOff(const char* data, size_t size, const std::string& source, FlatSoup& out);
 // STL, ASCII or binary (binary is recognised by its exact size even when the header says "solid").

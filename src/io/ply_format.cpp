@@ -13,11 +13,15 @@
 // file (each record needs a minimum size), so absurd counts fail fast; faces are reserved only as
 // far as the file could hold valid (3-vertex) faces.
 
+#include "geometrycentral/surface/rich_surface_mesh_data.h"
+
 #include "io/flat_soup.h"
 #include "io/mesh_formats.h"
 #include "io/text_scanner.h"
 
 #include <algorithm>
+#include <charconv>
+#include <cmath>
 #include <cstring>
 #include <limits>
 
@@ -27,7 +31,7 @@ namespace io {
 
 namespace {
 
-enum class PlyType { Int8, UInt8, Int16, UInt16, Int32, UInt32, Float32, Float64 };
+using PlyType = PlyScalarType; // the public enum of rich_surface_mesh_data.h
 
 size_t typeSize(PlyType t) {
   switch (t) {
@@ -65,17 +69,17 @@ bool parseTypeName(std::string_view name, PlyType& t) {
   return false;
 }
 
-struct PlyProperty {
+struct PlyHeaderProperty {
   std::string name;
   PlyType type = PlyType::Float32; // item type for lists
   bool isList = false;
   PlyType countType = PlyType::UInt8;
 };
 
-struct PlyElement {
+struct PlyHeaderElement {
   std::string name;
   unsigned long long count = 0;
-  std::vector<PlyProperty> properties;
+  std::vector<PlyHeaderProperty> properties;
   size_t headerLine = 0;
 };
 
@@ -83,7 +87,8 @@ enum class PlyFormat { Ascii, BinaryLittleEndian, BinaryBigEndian };
 
 struct PlyHeader {
   PlyFormat format = PlyFormat::Ascii;
-  std::vector<PlyElement> elements;
+  std::vector<PlyHeaderElement> elements;
+  std::vector<std::string> comments; // text after 'comment', in order
   size_t bodyOffset = 0; // first byte after the end_header line
   size_t bodyLine = 1;   // line number of that byte (ascii bodies)
 };
@@ -124,8 +129,8 @@ PlyType parseType(TextScanner& sc, const char* what) {
 // property <type> <name>  |  property list <count type> <item type> <name>
 void parsePropertyLine(TextScanner& sc, PlyHeader& header) {
   if (header.elements.empty()) sc.fail("'property' before any 'element'");
-  PlyElement& element = header.elements.back();
-  PlyProperty prop;
+  PlyHeaderElement& element = header.elements.back();
+  PlyHeaderProperty prop;
   sc.skipBlanks();
   std::string_view first = sc.token();
   if (first == "list") {
@@ -140,21 +145,21 @@ void parsePropertyLine(TextScanner& sc, PlyHeader& header) {
   prop.name = std::string(sc.token());
   if (prop.name.empty()) sc.fail("property without a name");
   sc.expectLineEnd(false, "after the property name");
-  for (const PlyProperty& other : element.properties) {
+  for (const PlyHeaderProperty& other : element.properties) {
     if (other.name == prop.name) sc.fail("duplicate property " + quoteToken(prop.name) + " in element " + element.name);
   }
   element.properties.push_back(prop);
 }
 
 void parseElementLine(TextScanner& sc, PlyHeader& header) {
-  PlyElement element;
+  PlyHeaderElement element;
   element.headerLine = sc.line();
   sc.skipBlanks();
   element.name = std::string(sc.token());
   if (element.name.empty()) sc.fail("element without a name");
   element.count = sc.lineInteger<unsigned long long>("element count");
   sc.expectLineEnd(false, "after the element count");
-  for (const PlyElement& other : header.elements) {
+  for (const PlyHeaderElement& other : header.elements) {
     if (other.name == element.name) sc.fail("duplicate element " + quoteToken(element.name));
   }
   header.elements.push_back(element);
@@ -171,7 +176,14 @@ PlyHeader parseHeader(const char* data, size_t size, const std::string& source) 
     std::string_view keyword = sc.token();
     if (keyword == "format") {
       parseFormatLine(sc, header, seenFormat);
-    } else if (keyword == "comment" || keyword == "obj_info") {
+    } else if (keyword == "comment") {
+      sc.skipBlanks();
+      const char* start = sc.position();
+      const void* nl = std::memchr(start, '\n', size_t(sc.end() - start));
+      const char* stop = nl ? static_cast<const char*>(nl) : sc.end();
+      if (stop != start && stop[-1] == '\r') stop--;
+      header.comments.emplace_back(start, size_t(stop - start));
+    } else if (keyword == "obj_info") {
       continue;
     } else if (keyword == "element") {
       if (!seenFormat) sc.fail("'element' before the 'format' line");
@@ -198,7 +210,7 @@ PlyHeader parseHeader(const char* data, size_t size, const std::string& source) 
 
 // ---------------------------------------------------------------- body readers
 
-std::string recordContext(const PlyElement& e, size_t record) {
+std::string recordContext(const PlyHeaderElement& e, size_t record) {
   return "element '" + e.name + "' record " + std::to_string(record) + " of " + std::to_string(e.count);
 }
 
@@ -216,7 +228,7 @@ public:
   size_t remaining() const { return size_t(end_ - p_); }
   size_t offset() const { return size_t(p_ - data_); }
   // Records have no delimiters in binary.
-  void beginRecord(const PlyElement&, size_t) {}
+  void beginRecord(const PlyHeaderElement&, size_t) {}
   void endRecord() {}
   [[noreturn]] void fail(const std::string& what, size_t offset) const { throwOffsetError(source_, offset, what); }
   [[noreturn]] void fail(const std::string& what) const { fail(what, offset()); }
@@ -253,9 +265,9 @@ public:
     p_ += bytes;
   }
   // Least bytes any record takes; lists count as their count field plus `listMinimum` items.
-  static size_t minRecordBytes(const PlyElement& e, size_t listMinimum) {
+  static size_t minRecordBytes(const PlyHeaderElement& e, size_t listMinimum) {
     size_t bytes = 0;
-    for (const PlyProperty& p : e.properties) {
+    for (const PlyHeaderProperty& p : e.properties) {
       bytes += p.isList ? typeSize(p.countType) + listMinimum * typeSize(p.type) : typeSize(p.type);
     }
     return bytes;
@@ -306,7 +318,7 @@ public:
 
   // Each record is one line: beginRecord() moves to the record's first value (past blank lines),
   // every further value must be on the same line, and nothing but blanks may follow the last one.
-  void beginRecord(const PlyElement& e, size_t record) {
+  void beginRecord(const PlyHeaderElement& e, size_t record) {
     element_ = &e;
     record_ = record;
     if (!sc_.skipWhitespace()) truncated();
@@ -334,9 +346,9 @@ public:
     for (size_t i = 0; i < n; i++) readReal(t);
   }
   // Every token takes at least one character and one separator.
-  static size_t minRecordBytes(const PlyElement& e, size_t listMinimum) {
+  static size_t minRecordBytes(const PlyHeaderElement& e, size_t listMinimum) {
     size_t tokens = 0;
-    for (const PlyProperty& p : e.properties) tokens += p.isList ? 1 + listMinimum : 1;
+    for (const PlyHeaderProperty& p : e.properties) tokens += p.isList ? 1 + listMinimum : 1;
     return 2 * tokens;
   }
   bool canHoldItems(PlyType, size_t n) const { return n <= (remaining() + 1) / 2; }
@@ -357,19 +369,37 @@ private:
   }
   [[noreturn]] void truncated() const { sc_.fail("unexpected end of file (truncated PLY body)"); }
   TextScanner sc_;
-  const PlyElement* element_ = nullptr;
+  const PlyHeaderElement* element_ = nullptr;
   size_t record_ = 0;
 };
 
 // ---------------------------------------------------------------- element walker
 
-size_t findProperty(const PlyElement& e, const char* name) {
+size_t findProperty(const PlyHeaderElement& e, const char* name) {
   for (size_t i = 0; i < e.properties.size(); i++) {
     if (e.properties[i].name == name) return i;
   }
   return INVALID_IND;
 }
 
+
+// Fails before any allocation if the declared counts cannot fit in the body.
+template <typename Reader>
+void checkElementCounts(const Reader& r, const PlyHeader& header, const std::string& source) {
+  const size_t available = r.remaining() + Reader::slackBytes;
+  size_t needed = 0;
+  for (const PlyHeaderElement& e : header.elements) {
+    size_t minBytes = Reader::minRecordBytes(e, 0);
+    if (minBytes == 0) continue;
+    if (e.count > (available - needed) / minBytes) {
+      throwLineError(source, e.headerLine,
+                     "element '" + e.name + "' declares " + countOf(e.count, "record", "records") +
+                         ", which need at least " + countOf(minBytes, "byte", "bytes") + " each, but the body has only " +
+                         countOf(r.remaining(), "byte", "bytes") + " (truncated file or bad count)");
+    }
+    needed += size_t(e.count) * minBytes;
+  }
+}
 
 template <typename Reader>
 class BodyParser {
@@ -380,15 +410,15 @@ public:
         faceProps_(faceProps) {}
 
   void run() {
-    for (const PlyElement& e : header_.elements) {
+    for (const PlyHeaderElement& e : header_.elements) {
       if (e.name == "vertex") {
         requireScalar(e, "x"), requireScalar(e, "y"), requireScalar(e, "z");
       } else if (e.name == "face" || e.name == "tristrips") {
         requireIndexList(e);
       }
     }
-    checkCounts();
-    for (const PlyElement& e : header_.elements) {
+    checkElementCounts(r_, header_, source_);
+    for (const PlyHeaderElement& e : header_.elements) {
       if (e.name == "vertex") {
         readVertices(e);
       } else if (e.name == "face") {
@@ -403,30 +433,12 @@ public:
   }
 
 private:
-  // Fails before any allocation if the declared counts cannot fit in the body.
-  void checkCounts() {
-    const size_t available = r_.remaining() + Reader::slackBytes;
-    size_t needed = 0;
-    for (const PlyElement& e : header_.elements) {
-      size_t minBytes = Reader::minRecordBytes(e, 0);
-      if (minBytes == 0) continue;
-      if (e.count > (available - needed) / minBytes) {
-        throwLineError(source_, e.headerLine,
-                       "element '" + e.name + "' declares " + countOf(e.count, "record", "records") +
-                           ", which need at least " + countOf(minBytes, "byte", "bytes") +
-                           " each, but the body has only " + countOf(r_.remaining(), "byte", "bytes") +
-                           " (truncated file or bad count)");
-      }
-      needed += size_t(e.count) * minBytes;
-    }
-  }
-
   // Reads one record; scalars go to `values` (one slot per property), the chosen list to `list`.
-  void readRecord(const PlyElement& e, size_t record, size_t indexList, std::vector<double>& values,
+  void readRecord(const PlyHeaderElement& e, size_t record, size_t indexList, std::vector<double>& values,
                   std::vector<long long>& list) {
     r_.beginRecord(e, record);
     for (size_t k = 0; k < e.properties.size(); k++) {
-      const PlyProperty& p = e.properties[k];
+      const PlyHeaderProperty& p = e.properties[k];
       if (!p.isList) {
         values[k] = r_.readReal(p.type);
         continue;
@@ -447,7 +459,7 @@ private:
   }
 
   // Property sinks for extra scalar properties (all but `except`) when the caller asked for them.
-  std::vector<std::vector<double>*> makeSinks(const PlyElement& e, PropertyList* props,
+  std::vector<std::vector<double>*> makeSinks(const PlyHeaderElement& e, PropertyList* props,
                                               std::initializer_list<size_t> except) {
     std::vector<std::vector<double>*> sinks(e.properties.size(), nullptr);
     if (!props) return sinks;
@@ -460,7 +472,7 @@ private:
     return sinks;
   }
 
-  size_t requireScalar(const PlyElement& e, const char* name) {
+  size_t requireScalar(const PlyHeaderElement& e, const char* name) {
     size_t k = findProperty(e, name);
     if (k == INVALID_IND)
       throwLineError(source_, e.headerLine, "element 'vertex' has no '" + std::string(name) + "' property");
@@ -469,7 +481,7 @@ private:
     return k;
   }
 
-  void readVertices(const PlyElement& e) {
+  void readVertices(const PlyHeaderElement& e) {
     size_t kx = requireScalar(e, "x"), ky = requireScalar(e, "y"), kz = requireScalar(e, "z");
     std::vector<std::vector<double>*> sinks = makeSinks(e, vertexProps_, {kx, ky, kz});
     soup_.positions.resize(size_t(e.count));
@@ -494,13 +506,13 @@ private:
     }
   }
 
-  size_t requireIndexList(const PlyElement& e) {
+  size_t requireIndexList(const PlyHeaderElement& e) {
     size_t k = findProperty(e, "vertex_indices");
     if (k == INVALID_IND) k = findProperty(e, "vertex_index");
     if (k == INVALID_IND)
       throwLineError(source_, e.headerLine,
                      "element '" + e.name + "' has no 'vertex_indices' (or 'vertex_index') list property");
-    const PlyProperty& p = e.properties[k];
+    const PlyHeaderProperty& p = e.properties[k];
     if (!p.isList || !isIntegerType(p.type))
       throwLineError(source_, e.headerLine, "property '" + p.name + "' of element '" + e.name +
                                                 "' must be a list of integers");
@@ -509,7 +521,7 @@ private:
 
   // Checks and converts one index of a face or strip (any index below nV_ fits: PLY integers have
   // at most 32 bits).
-  uint32_t checkedIndex(long long idx, const PlyElement& e, size_t record, size_t where) {
+  uint32_t checkedIndex(long long idx, const PlyHeaderElement& e, size_t record, size_t where) {
     if (idx < 0 || static_cast<unsigned long long>(idx) >= nV_) {
       r_.fail(recordContext(e, record) + ": vertex index " + std::to_string(idx) + " is out of range (the file has " +
                   countOf(nV_, "vertex", "vertices") + ")",
@@ -519,7 +531,7 @@ private:
   }
 
   // Appends the element's faces to the faces read so far.
-  void readFaces(const PlyElement& e) {
+  void readFaces(const PlyHeaderElement& e) {
     size_t kList = requireIndexList(e);
     std::vector<std::vector<double>*> sinks = makeSinks(e, faceProps_, {kList});
     const size_t plausible = std::min(size_t(e.count), r_.remaining() / Reader::minRecordBytes(e, 3));
@@ -543,7 +555,7 @@ private:
 
   // Triangle j of a run (j >= 2, counted from the last restart) is (s[j-2], s[j-1], s[j]) for even
   // j and (s[j-1], s[j-2], s[j]) for odd j, so all triangles share the strip's winding.
-  void readStrips(const PlyElement& e) {
+  void readStrips(const PlyHeaderElement& e) {
     size_t kList = requireIndexList(e);
     std::vector<double> values(e.properties.size());
     std::vector<long long> list;
@@ -568,7 +580,7 @@ private:
     }
   }
 
-  void skipElement(const PlyElement& e) {
+  void skipElement(const PlyHeaderElement& e) {
     if (e.properties.empty()) return;
     std::vector<double> values(e.properties.size());
     std::vector<long long> unused;
@@ -585,7 +597,7 @@ private:
 };
 
 size_t vertexCount(const PlyHeader& header, const std::string& source) {
-  for (const PlyElement& e : header.elements) {
+  for (const PlyHeaderElement& e : header.elements) {
     if (e.name == "vertex") return size_t(e.count);
   }
   throwFileError(source, "the PLY header declares no 'vertex' element");
@@ -595,6 +607,19 @@ template <typename Reader>
 void parseBody(Reader& reader, const PlyHeader& header, const std::string& source, FlatSoup& out,
                PropertyList* vertexProps, PropertyList* faceProps) {
   BodyParser<Reader>(reader, header, source, vertexCount(header, source), out, vertexProps, faceProps).run();
+}
+
+// Calls f(reader) with the body reader of the header's format.
+template <typename F>
+void withBodyReader(const char* data, size_t size, const PlyHeader& header, const std::string& source, F f) {
+  if (header.format == PlyFormat::Ascii) {
+    AsciiReader reader(data, header.bodyOffset, size, header.bodyLine, source);
+    f(reader);
+  } else {
+    bool fileBigEndian = header.format == PlyFormat::BinaryBigEndian;
+    BinaryReader reader(data, header.bodyOffset, size, fileBigEndian == OutputBuffer::hostIsLittleEndian(), source);
+    f(reader);
+  }
 }
 
 // ---------------------------------------------------------------- writer helpers
@@ -684,9 +709,9 @@ PlyHeaderState plyHeaderState(const char* data, size_t size, PlyBodyLimits& limi
   limits.bodyOffset = header.bodyOffset;
   limits.ascii = header.format == PlyFormat::Ascii;
   limits.maxBodyBytes = 0;
-  for (const PlyElement& e : header.elements) {
+  for (const PlyHeaderElement& e : header.elements) {
     size_t record = 0;
-    for (const PlyProperty& prop : e.properties) {
+    for (const PlyHeaderProperty& prop : e.properties) {
       record = prop.isList ? saturatingMulAdd(maxListCount(prop.countType), typeSize(prop.type),
                                               saturatingMulAdd(1, typeSize(prop.countType), record))
                            : saturatingMulAdd(1, typeSize(prop.type), record);
@@ -703,14 +728,8 @@ void readPly(const char* data, size_t size, const std::string& source, FlatSoup&
   if (faceProps) faceProps->clear();
   PlyHeader header = parseHeader(data, size, source);
   try {
-    if (header.format == PlyFormat::Ascii) {
-      AsciiReader reader(data, header.bodyOffset, size, header.bodyLine, source);
-      parseBody(reader, header, source, out, vertexProps, faceProps);
-    } else {
-      bool fileBigEndian = header.format == PlyFormat::BinaryBigEndian;
-      BinaryReader reader(data, header.bodyOffset, size, fileBigEndian == OutputBuffer::hostIsLittleEndian(), source);
-      parseBody(reader, header, source, out, vertexProps, faceProps);
-    }
+    withBodyReader(data, size, header, source,
+                   [&](auto& reader) { parseBody(reader, header, source, out, vertexProps, faceProps); });
   } catch (...) {
     out.clear();
     throw;
@@ -779,6 +798,244 @@ void writePly(const SimplePolygonMesh& mesh, std::ostream& os, bool binary, cons
     }
     for (const auto& prop : faceProps) putValue(out, binary, prop.second[f], false);
     if (!binary) out.put('\n');
+  }
+  out.finish();
+}
+
+
+// ---------------------------------------------------------------- PlyData (rich_surface_mesh_data.h)
+
+namespace {
+
+// The shortest text of a value, for messages.
+std::string formatNumber(double v) {
+  char text[40];
+  std::to_chars_result r = std::to_chars(text, text + sizeof(text), v);
+  return std::string(text, size_t(r.ptr - text));
+}
+
+// Whether `value` is exactly a value of type t.
+bool fitsType(double value, PlyType t) {
+  switch (t) {
+  case PlyType::Int8: return value >= -128 && value <= 127 && value == std::trunc(value);
+  case PlyType::UInt8: return value >= 0 && value <= 255 && value == std::trunc(value);
+  case PlyType::Int16: return value >= -32768 && value <= 32767 && value == std::trunc(value);
+  case PlyType::UInt16: return value >= 0 && value <= 65535 && value == std::trunc(value);
+  case PlyType::Int32: return value >= -2147483648. && value <= 2147483647. && value == std::trunc(value);
+  case PlyType::UInt32: return value >= 0 && value <= 4294967295. && value == std::trunc(value);
+  case PlyType::Float32: return std::isnan(value) || double(float(value)) == value;
+  case PlyType::Float64: return true;
+  }
+  return false;
+}
+
+// Reads every element and property into `out` (the record loop of readRecord, keeping all values).
+template <typename Reader>
+void readPlyDataBody(Reader& r, const PlyHeader& header, const std::string& source, PlyData& out) {
+  checkElementCounts(r, header, source);
+  for (const PlyHeaderElement& e : header.elements) {
+    surface::PlyElement& element = out.elements.emplace_back(e.name, size_t(e.count));
+    for (const PlyHeaderProperty& hp : e.properties) {
+      surface::PlyProperty& p = element.properties.emplace_back();
+      p.name = hp.name;
+      p.type = hp.type;
+      p.isList = hp.isList;
+      p.countType = hp.countType;
+      if (p.isList) {
+        p.listStart.reserve(size_t(e.count) + 1);
+        p.listStart.push_back(0);
+      } else {
+        p.values.reserve(size_t(e.count));
+      }
+    }
+    auto value = [&](PlyType t, size_t record, const PlyHeaderProperty& hp, const char* what) {
+      double v = r.readReal(t);
+      if (!fitsType(v, t)) {
+        r.fail(recordContext(e, record) + ": " + what + " of property '" + hp.name + "' is " + formatNumber(v) +
+               ", which is not a " + plyTypeName(t) + " value");
+      }
+      return v;
+    };
+    // Records without properties hold nothing (in ASCII, blank lines, which the reader skips).
+    for (size_t i = 0; i < e.count && !e.properties.empty(); i++) {
+      r.beginRecord(e, i);
+      for (size_t k = 0; k < e.properties.size(); k++) {
+        const PlyHeaderProperty& hp = e.properties[k];
+        surface::PlyProperty& p = element.properties[k];
+        if (!hp.isList) {
+          p.values.push_back(value(hp.type, i, hp, "the value"));
+          continue;
+        }
+        double n = value(hp.countType, i, hp, "the list length");
+        if (n < 0 || !r.canHoldItems(hp.type, size_t(n))) {
+          r.fail(recordContext(e, i) + ": list '" + hp.name + "' has length " + formatNumber(n) + ", which " +
+                 (n < 0 ? "is negative" : "exceeds the rest of the file"));
+        }
+        for (size_t j = 0; j < size_t(n); j++) p.values.push_back(value(hp.type, i, hp, "an item"));
+        p.listStart.push_back(p.values.size());
+      }
+      r.endRecord();
+    }
+  }
+  r.checkFullyRead();
+}
+
+bool isPlyWord(const std::string& name) {
+  return !name.empty() && std::none_of(name.begin(), name.end(), [](char c) { return c < 33 || c == 127; });
+}
+
+void putPlyValue(OutputBuffer& out, PlyDataFormat format, PlyType t, double v) {
+  if (format == PlyDataFormat::ASCII) {
+    if (isIntegerType(t)) {
+      out.putSigned((long long)v);
+    } else if (t == PlyType::Float32) {
+      out.putShortest(float(v));
+    } else {
+      out.putShortest(v);
+    }
+    return;
+  }
+  const bool big = format == PlyDataFormat::BinaryBigEndian;
+  switch (t) {
+  case PlyType::Int8: out.putBinary(int8_t(v), big); break;
+  case PlyType::UInt8: out.putBinary(uint8_t(v), big); break;
+  case PlyType::Int16: out.putBinary(int16_t(v), big); break;
+  case PlyType::UInt16: out.putBinary(uint16_t(v), big); break;
+  case PlyType::Int32: out.putBinary(int32_t(v), big); break;
+  case PlyType::UInt32: out.putBinary(uint32_t(v), big); break;
+  case PlyType::Float32: out.putBinary(float(v), big); break;
+  case PlyType::Float64: out.putBinary(v, big); break;
+  }
+}
+
+// Throws unless `data` can be written as PLY in `format`: valid unique names, value counts that
+// match the record counts, values that fit their types (and are finite in ASCII, which the reader
+// requires).
+void checkPlyData(const PlyData& data, PlyDataFormat format) {
+  auto fail = [](const std::string& what) { throw std::runtime_error("PlyData::write: " + what); };
+  for (const std::string& c : data.comments) {
+    if (c.find('\n') != std::string::npos) fail("a comment holds a newline");
+  }
+  for (size_t i = 0; i < data.elements.size(); i++) {
+    const surface::PlyElement& e = data.elements[i];
+    if (!isPlyWord(e.name)) fail("invalid element name " + quoteToken(e.name));
+    for (size_t j = 0; j < i; j++) {
+      if (data.elements[j].name == e.name) fail("duplicate element " + quoteToken(e.name));
+    }
+    for (size_t k = 0; k < e.properties.size(); k++) {
+      const surface::PlyProperty& p = e.properties[k];
+      const std::string where = "property '" + p.name + "' of element '" + e.name + "'";
+      if (!isPlyWord(p.name)) fail("invalid property name " + quoteToken(p.name) + " in element '" + e.name + "'");
+      for (size_t j = 0; j < k; j++) {
+        if (e.properties[j].name == p.name) fail("duplicate " + where);
+      }
+      if (p.isList) {
+        bool shaped = p.listStart.size() == e.count + 1 && p.listStart.front() == 0 &&
+                      p.listStart.back() == p.values.size() && std::is_sorted(p.listStart.begin(), p.listStart.end());
+        if (!shaped) fail(where + ": listStart does not describe " + countOf(e.count, "list", "lists"));
+        if (!isIntegerType(p.countType)) fail(where + ": the list count type must be an integer type");
+        for (size_t r = 0; r < e.count; r++) {
+          if (!fitsType(double(p.listStart[r + 1] - p.listStart[r]), p.countType)) {
+            fail(where + ": list " + std::to_string(r) + " is too long for its count type " + plyTypeName(p.countType));
+          }
+        }
+      } else if (p.values.size() != e.count) {
+        fail(where + " has " + countOf(p.values.size(), "value", "values") + " for " +
+             countOf(e.count, "record", "records"));
+      }
+      for (size_t j = 0; j < p.values.size(); j++) {
+        const double v = p.values[j];
+        const std::string value = where + ": value " + std::to_string(j) + " (" + formatNumber(v) + ")";
+        if (!fitsType(v, p.type)) fail(value + " is not a " + plyTypeName(p.type) + " value");
+        if (format == PlyDataFormat::ASCII && !std::isfinite(v)) {
+          fail(value + " is not finite, and ASCII PLY holds finite values only (write binary)");
+        }
+      }
+    }
+  }
+}
+
+} // namespace
+
+void readPlyData(const char* data, size_t size, const std::string& source, PlyData& out) {
+  out = PlyData();
+  PlyHeader header = parseHeader(data, size, source);
+  try {
+    out.comments = header.comments;
+    withBodyReader(data, size, header, source, [&](auto& reader) { readPlyDataBody(reader, header, source, out); });
+  } catch (...) {
+    out = PlyData();
+    throw;
+  }
+}
+
+void readPlyData(const FileBuffer& buffer, const std::string& source, PlyData& out) {
+  if (buffer.stopReason.empty()) return readPlyData(buffer.begin(), buffer.size, source, out);
+  // As parseFileBuffer: the reason reading stopped goes with the parser's error, or is the error.
+  const std::string note = "reading stopped after " + countOf(buffer.size, "byte", "bytes") +
+                           " of an input of unknown size: " + buffer.stopReason;
+  try {
+    readPlyData(buffer.begin(), buffer.size, source, out);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(std::string(e.what()) + " (" + note + ")");
+  }
+  out = PlyData();
+  throwFileError(source, note);
+}
+
+void writePlyData(const PlyData& data, std::ostream& os, PlyDataFormat format) {
+  checkPlyData(data, format);
+  OutputBuffer out(os);
+  out.put("ply\nformat ");
+  out.put(format == PlyDataFormat::ASCII    ? "ascii 1.0\n"
+          : format == PlyDataFormat::Binary ? "binary_little_endian 1.0\n"
+                                            : "binary_big_endian 1.0\n");
+  for (const std::string& c : data.comments) {
+    out.put("comment ");
+    out.put(c);
+    out.put('\n');
+  }
+  for (const surface::PlyElement& e : data.elements) {
+    out.put("element ");
+    out.put(e.name);
+    out.put(' ');
+    out.putUnsigned(e.count);
+    out.put('\n');
+    for (const surface::PlyProperty& p : e.properties) {
+      out.put("property ");
+      if (p.isList) {
+        out.put("list ");
+        out.put(plyTypeName(p.countType));
+        out.put(' ');
+      }
+      out.put(plyTypeName(p.type));
+      out.put(' ');
+      out.put(p.name);
+      out.put('\n');
+    }
+  }
+  out.put("end_header\n");
+  const bool ascii = format == PlyDataFormat::ASCII;
+  for (const surface::PlyElement& e : data.elements) {
+    // A record without properties is an empty line in ASCII (as happly writes and reads it) and
+    // nothing in binary.
+    if (e.properties.empty() && !ascii) continue;
+    for (size_t r = 0; r < e.count; r++) {
+      for (size_t k = 0; k < e.properties.size(); k++) {
+        const surface::PlyProperty& p = e.properties[k];
+        if (ascii && k > 0) out.put(' ');
+        if (!p.isList) {
+          putPlyValue(out, format, p.type, p.values[r]);
+          continue;
+        }
+        putPlyValue(out, format, p.countType, double(p.listStart[r + 1] - p.listStart[r]));
+        for (size_t i = p.listStart[r]; i < p.listStart[r + 1]; i++) {
+          if (ascii) out.put(' ');
+          putPlyValue(out, format, p.type, p.values[i]);
+        }
+      }
+      if (ascii) out.put('\n');
+    }
   }
   out.finish();
 }

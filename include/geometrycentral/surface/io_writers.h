@@ -4,8 +4,9 @@
 // and PLY files exactly as the library's writers do.
 //
 //   - OutputBuffer: buffered output to a std::ostream. Doubles are printed with std::to_chars in
-//     the %.17g form (general notation, 17 significant digits), which reads back to the same bits;
-//     binary values are written little-endian whatever the host. Stream failures are reported by
+//     the %.17g form (general notation, 17 significant digits), which reads back to the same bits,
+//     or in their shortest round-trip form (putShortest); binary values are written little-endian
+//     (or big-endian on request) whatever the host. Stream failures are reported by
 //     finish(), which throws std::runtime_error.
 //   - writePly: the PLY writer behind writeSurfaceMesh(..., "ply"), with optional per-vertex and
 //     per-face scalar properties.
@@ -47,6 +48,22 @@ public:
     std::to_chars_result r = std::to_chars(text, text + sizeof(text), x, std::chars_format::general, 17);
     put(std::string_view(text, size_t(r.ptr - text)));
   }
+  // The shortest text that reads back to the same double (float): std::to_chars without a precision.
+  void putShortest(double x) {
+    char text[40];
+    std::to_chars_result r = std::to_chars(text, text + sizeof(text), x);
+    put(std::string_view(text, size_t(r.ptr - text)));
+  }
+  void putShortest(float x) {
+    char text[40];
+    std::to_chars_result r = std::to_chars(text, text + sizeof(text), x);
+    put(std::string_view(text, size_t(r.ptr - text)));
+  }
+  void putSigned(long long x) {
+    char text[24];
+    std::to_chars_result r = std::to_chars(text, text + sizeof(text), x);
+    put(std::string_view(text, size_t(r.ptr - text)));
+  }
   void putUnsigned(unsigned long long x) {
     char text[24];
     std::to_chars_result r = std::to_chars(text, text + sizeof(text), x);
@@ -59,10 +76,15 @@ public:
   }
   template <typename T>
   void putLittleEndian(T value) {
+    putBinary(value, false);
+  }
+  // Little-endian, or big-endian when `bigEndian`, whatever the host.
+  template <typename T>
+  void putBinary(T value, bool bigEndian) {
     static_assert(std::is_arithmetic<T>::value, "scalar expected");
     unsigned char bytes[sizeof(T)];
     std::memcpy(bytes, &value, sizeof(T));
-    if (!hostIsLittleEndian()) {
+    if (hostIsLittleEndian() == bigEndian) {
       for (size_t i = 0; i < sizeof(T) / 2; i++) std::swap(bytes[i], bytes[sizeof(T) - 1 - i]);
     }
     putBytes(bytes, sizeof(T));
