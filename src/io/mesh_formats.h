@@ -129,6 +129,8 @@ void readPly(const char* data, size_t size, const std::string& source, FlatSoup&
              PropertyList* vertexProps = nullptr, PropertyList* faceProps = nullptr);
 void readPly(const char* data, size_t size, const std::string& source, SimplePolygonMesh& out,
              PropertyList* vertexProps = nullptr, PropertyList* faceProps = nullptr);
+// Whether `name` can name a PLY element or property: non-empty, no whitespace or control characters.
+bool isPlyWord(const std::string& name);
 // Every element and property of a PLY file, in file order, with the readPly checks; ASCII
 // integers must also fit their declared types. Behind PlyData(file / stream).
 void readPlyData(const char* data, size_t size, const std::string& source, PlyData& out);

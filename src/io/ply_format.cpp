@@ -12,6 +12,8 @@
 // Before anything is allocated, the element counts are checked against the bytes left in the
 // file (each record needs a minimum size), so absurd counts fail fast; faces are reserved only as
 // far as the file could hold valid (3-vertex) faces.
+// readPlyData / writePlyData read and write every element and property of a file as a PlyData
+// (rich_surface_mesh_data.h) with the same header parser, body readers and checks.
 
 #include "geometrycentral/surface/rich_surface_mesh_data.h"
 
@@ -628,7 +630,7 @@ void checkPropertyList(const PropertyList& props, size_t count, const char* elem
                        std::initializer_list<const char*> reserved) {
   for (size_t i = 0; i < props.size(); i++) {
     const std::string& name = props[i].first;
-    bool bad = name.empty() || std::any_of(name.begin(), name.end(), [](char c) { return isSpace(c) || c < 33; });
+    bool bad = !isPlyWord(name);
     for (const char* r : reserved) bad = bad || name == r;
     for (size_t j = 0; j < i; j++) bad = bad || props[j].first == name;
     if (bad) throw std::runtime_error(std::string("writePly: invalid or duplicate ") + element + " property name " +
@@ -880,10 +882,6 @@ void readPlyDataBody(Reader& r, const PlyHeader& header, const std::string& sour
   r.checkFullyRead();
 }
 
-bool isPlyWord(const std::string& name) {
-  return !name.empty() && std::none_of(name.begin(), name.end(), [](char c) { return c < 33 || c == 127; });
-}
-
 void putPlyValue(OutputBuffer& out, PlyDataFormat format, PlyType t, double v) {
   if (format == PlyDataFormat::ASCII) {
     if (isIntegerType(t)) {
@@ -956,6 +954,10 @@ void checkPlyData(const PlyData& data, PlyDataFormat format) {
 }
 
 } // namespace
+
+bool isPlyWord(const std::string& name) {
+  return !name.empty() && std::none_of(name.begin(), name.end(), [](char c) { return c < 33 || c == 127; });
+}
 
 void readPlyData(const char* data, size_t size, const std::string& source, PlyData& out) {
   out = PlyData();

@@ -17,6 +17,7 @@
 #include "io/mesh_formats.h"
 #include "io/text_scanner.h"
 
+#include <algorithm>
 #include <fstream>
 #include <limits>
 
@@ -61,10 +62,6 @@ std::string joinNames(const std::vector<std::string>& names) {
   return out;
 }
 
-bool isPlyWord(const std::string& name) {
-  return !name.empty() && std::none_of(name.begin(), name.end(), [](char c) { return c < 33 || c == 127; });
-}
-
 } // namespace
 
 // ---------------------------------------------------------------- PlyElement
@@ -102,11 +99,16 @@ const PlyProperty& PlyElement::propertyToRead(const std::string& propertyName, P
     throw std::runtime_error(where + " has type " + plyTypeName(p.type) + ", which does not read exactly as " +
                              plyTypeName(requested));
   }
+  // Shape checks for data edited in place (the reader and addProperty always shape it right).
+  const bool shaped = list ? p.listStart.size() == count + 1 && p.listStart.back() == p.values.size() &&
+                                 std::is_sorted(p.listStart.begin(), p.listStart.end())
+                           : p.values.size() == count;
+  if (!shaped) throw std::runtime_error(where + " does not hold one " + (list ? "list" : "value") + " per record");
   return p;
 }
 
 PlyProperty& PlyElement::propertyToWrite(const std::string& propertyName, size_t nRecords) {
-  if (!isPlyWord(propertyName)) {
+  if (!io::isPlyWord(propertyName)) {
     throw std::runtime_error("PLY element '" + name + "': invalid property name " + io::quoteToken(propertyName) +
                              " (PLY names are non-empty words without whitespace)");
   }
@@ -157,7 +159,7 @@ PlyElement& PlyData::getElement(const std::string& name) {
 }
 
 PlyElement& PlyData::addElement(const std::string& name, size_t count) {
-  if (!isPlyWord(name)) {
+  if (!io::isPlyWord(name)) {
     throw std::runtime_error("PlyData: invalid element name " + io::quoteToken(name) +
                              " (PLY names are non-empty words without whitespace)");
   }
