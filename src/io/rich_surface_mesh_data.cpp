@@ -304,6 +304,12 @@ std::vector<uint32_t> toIndex32(const size_t* begin, size_t count) {
 } // namespace
 
 void RichSurfaceMeshData::addMeshConnectivity() {
+  // The raw arrays are written as they are, so dead slots would be written too: meshq writes the
+  // connectivity of compressed meshes (properties are written in iteration order either way).
+  if (!mesh->isCompressed()) {
+    throw std::logic_error("RichSurfaceMeshData::addMeshConnectivity: the mesh has dead elements; call mesh.compress() "
+                           "first");
+  }
   const size_t nH = mesh->halfedgeIndexSize(), nV = mesh->vertexIndexSize(), nF = mesh->faceIndexSize();
   const size_t nE = mesh->edgeIndexSize(), nBL = mesh->boundaryLoopIndexSize();
 

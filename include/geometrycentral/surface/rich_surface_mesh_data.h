@@ -251,7 +251,8 @@ public:
   }
 
   // ---- Convenience.
-  // Face vertex_indices and the raw connectivity arrays (layout above).
+  // Face vertex_indices and the raw connectivity arrays (layout above). The mesh must be compressed
+  // (std::logic_error otherwise: call mesh.compress() after editing it).
   void addMeshConnectivity();
   // Vertex x, y, z (double) from the geometry's vertex positions.
   void addGeometry(EmbeddedGeometryInterface& geometry);
