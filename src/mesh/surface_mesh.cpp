@@ -4,6 +4,7 @@
 #include "geometrycentral/surface/surface_mesh.h"
 
 #include "mesh/block_scan.h"
+#include "mesh/disjoint_sets.h"
 #include "mesh/fresh_arrays.h"
 #include "mesh/index_grouping.h"
 #include "mesh/mesh_view.h"
@@ -20,24 +21,6 @@
 
 namespace geometrycentral {
 namespace surface {
-
-namespace {
-
-// Union-find with path halving, for component counts.
-struct DisjointSets {
-  std::vector<size_t> parent;
-  explicit DisjointSets(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), size_t(0)); }
-  size_t find(size_t x) {
-    while (parent[x] != x) {
-      parent[x] = parent[parent[x]];
-      x = parent[x];
-    }
-    return x;
-  }
-  void merge(size_t a, size_t b) { parent[find(a)] = find(b); }
-};
-
-} // namespace
 
 SurfaceMesh::SurfaceMesh(bool useImplicitTwin) : useImplicitTwinFlag(useImplicitTwin) {}
 
@@ -496,16 +479,23 @@ std::unique_ptr<ManifoldSurfaceMesh> SurfaceMesh::toManifoldMesh() {
     throw std::runtime_error("toManifoldMesh: the mesh is not " +
                              std::string(!isManifold() ? "manifold" : "consistently oriented"));
   }
-  // Side s of face f is halfedge fHalfedge(f) + s on a general mesh; its glued side is its sibling.
+  // Side s of face f is the s-th halfedge from f.halfedge() (after edits a face's halfedges need not
+  // be consecutive slots); its glued side is its sibling. Faces by dense index, as in
+  // getFaceVertexList() (an edited mesh may have dead slots).
+  FaceData<size_t> faceIndex = getFaceIndices();
+  std::vector<size_t> sideOf(nHalfedgesFillCount, INVALID_IND);
+  for (Face f : faces()) {
+    size_t side = 0;
+    for (Halfedge h : f.adjacentHalfedges()) sideOf[h.getIndex()] = side++;
+  }
   std::vector<std::vector<std::tuple<size_t, size_t>>> twins(nFaces());
   for (Face f : faces()) {
     for (Halfedge h : f.adjacentHalfedges()) {
       Halfedge s = h.sibling();
       if (s == h) {
-        twins[f.getIndex()].emplace_back(INVALID_IND, INVALID_IND);
+        twins[faceIndex[f]].emplace_back(INVALID_IND, INVALID_IND);
       } else {
-        size_t g = s.face().getIndex();
-        twins[f.getIndex()].emplace_back(g, s.getIndex() - fHalfedgeArr[g]);
+        twins[faceIndex[f]].emplace_back(faceIndex[s.face()], sideOf[s.getIndex()]);
       }
     }
   }

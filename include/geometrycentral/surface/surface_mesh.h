@@ -154,7 +154,8 @@ public:
 
   // ---- Mutation (docs/MUTATION.md). Every edit keeps element handles and MeshData containers
   // valid: new elements get fresh slots (containers fill them with their default), removed ones
-  // become dead slots that iteration skips. Any edit clears isCompressed(); compress() renumbers
+  // become dead slots that iteration skips. An edit that adds or removes elements clears
+  // isCompressed() (flip() and invertOrientation() keep it, as in the reference); compress() renumbers
   // the live elements densely, keeping their relative order, permutes every container and
   // invalidates handles. Geometry caches do not follow by themselves: call refreshQuantities().
 
@@ -163,26 +164,48 @@ public:
   bool isCompressed() const { return isCompressedFlag; }
   void compress();
 
-  // Rotates a triangle–triangle edge inside its diamond: the edge (a, b) between faces (a, b, c)
-  // and (b, a, d) becomes (c, d). Returns false and changes nothing when the edge is a boundary
-  // edge, non-manifold, not between two triangles, has an endpoint of degree 1, or — with
-  // preventSelfEdges — when c == d. Creates no element and keeps the mesh compressed. The rotation
-  // is counter-clockwise seen from the front (the reference's header says clockwise; its code and
-  // this one rotate counter-clockwise).
+  // Rotates a triangle–triangle edge inside its diamond. With h = e.halfedge() running a -> b in
+  // face fa = (a, b, c) and its sibling in face fb on b, a, d: h becomes c -> d, fa = (c, d, b) and
+  // fb = (d, c, a), fa.halfedge() = h and fb.halfedge() = its sibling; e keeps its index and its
+  // halfedges, and a (b) that pointed to h (its sibling) points to the halfedge now leaving it in fb
+  // (fa). Seen from the side where fa = (a, b, c) is counter-clockwise, each endpoint moves to the
+  // next vertex of the diamond clockwise: the edge turns clockwise, as the reference's header says.
+  // On a general mesh whose two faces disagree in orientation, fa is inverted, the diamond flipped
+  // and fa inverted back (as the reference does), so they still disagree.
+  // Returns false and changes nothing when the edge is a boundary edge, non-manifold, not between
+  // two triangles, has an endpoint of degree 1 (both halfedges in one face), or — with
+  // preventSelfEdges — when an edge c–d exists already or c == d (the reference refuses only the
+  // former and makes a loop edge when c == d). Creates no element and keeps the mesh compressed.
+  // Throws std::invalid_argument when e is not a live edge of this mesh (as do the edits below).
   bool flip(Edge e, bool preventSelfEdges = true);
-  // General meshes only (a manifold mesh throws): reverses the face's orientation.
+  // General meshes only (a ManifoldSurfaceMesh throws std::runtime_error): reverses the face. Each
+  // side runs the other way, f.halfedge() stays the same halfedge, so the face's vertex list reads
+  // (v1, v0, v_{k-1}, ..., v2) for (v0, ..., v_{k-1}); each vertex of f then points to the side of f
+  // leaving it. Keeps the mesh compressed.
   void invertOrientation(Face f);
-  // General meshes only: a second face on the same vertices and edges; returns it.
+  // General meshes only: adds a face on the same vertices and edges as f, in the same order (each
+  // new halfedge right after its original in the sibling cycle); returns it.
   Face duplicateFace(Face f);
-  // General meshes only: moves the two given halfedges of one edge onto a new edge of their own
-  // (returns it; the edge itself when they are its only halfedges).
+  // General meshes only: moves two distinct halfedges of one edge onto a new edge of their own and
+  // returns it (its halfedge() is heA); the old edge keeps the others, its halfedge() being the first
+  // of them along the sibling cycle from the old one. When heA and heB are the edge's only
+  // halfedges, returns the edge and changes nothing. Throws std::invalid_argument naming the
+  // halfedges when they are equal or on different edges.
   Edge separateToNewEdge(Halfedge heA, Halfedge heB);
-  // Splits every non-manifold edge so that each edge has at most two halfedges (no-op on M).
+  // Until every edge has at most two halfedges, peels e.halfedge() and its sibling off each edge of
+  // three or more onto a new edge (no-op on M).
   virtual void separateNonmanifoldEdges();
   // Gives each edge-connected fan of faces around a vertex its own vertex; the mesh must be
-  // edge-manifold. Returns, per vertex after the split, the vertex it came from (no-op on M).
+  // edge-manifold (else std::runtime_error naming an edge of three or more faces). A vertex keeps
+  // the fan of its lowest-index corner, the other fans get new vertices (in order of their first
+  // corner; containers give them their default), and every vertex then points to its last corner.
+  // Returns, per vertex after the split, the vertex it came from (itself for those kept). On M:
+  // no change, each vertex its own parent.
   virtual VertexData<Vertex> separateNonmanifoldVertices();
-  // Inverts faces so that maximal edge-connected sets of faces are consistently oriented (no-op on M).
+  // Inverts faces so that maximal edge-connected sets of faces are consistently oriented: a
+  // depth-first search over faces in index order (boundary and non-manifold edges do not connect)
+  // inverts each face reached that disagrees with the face it is reached from. A non-orientable
+  // piece keeps some disagreeing edges. No-op on M.
   virtual void greedilyOrientFaces();
 
   // Callbacks that keep containers valid under mutation (MeshData registers itself in these).
@@ -252,6 +275,10 @@ protected:
   void removeFromVertexLists(Halfedge h);
   void addToSiblingCycle(Halfedge h, Edge e); // sets edge and orientation, links after e.halfedge()
   void removeFromSiblingCycle(Halfedge h);    // re-points the edge's halfedge() if needed
+  // G: recomputes orientation() along edge e's sibling cycle from e.halfedge()'s tail.
+  void resetSiblingOrientations(size_t e);
+  // G: rebuilds every vertex's outgoing and incoming lists from heVertex / heNext (O(H + V)).
+  void rebuildVertexLists();
   // The one general-mesh construction, for each polygon source of src/mesh/polygon_source.h.
   template <typename Polygons>
   void buildGeneral(const Polygons& polygons);
