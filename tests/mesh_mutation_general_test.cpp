@@ -720,6 +720,34 @@ TEST(MeshMutationRandom, FlipsOnManifoldMeshesKeepBoundaryInvariants) {
   }
 }
 
+TEST(MeshMutationRandom, FlipsWithoutPreventSelfEdgesMakeValidMultigraphs) {
+  // Duplicate edges and loops appear (Δ-complexes); every invariant must still hold, and flips
+  // never change the counts or χ.
+  size_t loopsSeen = 0;
+  for (bool isManifold : {false, true}) {
+    for (const TestMesh& mesh : {icosphere(1), torus(2, 1, 6, 4), planarGrid(4, 3)}) {
+      SCOPED_TRACE(isManifold ? "manifold" : "general");
+      std::unique_ptr<SurfaceMesh> m =
+          isManifold ? std::unique_ptr<SurfaceMesh>(manifold(mesh.polygons)) : general(mesh.polygons);
+      const int chi0 = chi(*m);
+      EditChecker check(*m);
+      std::mt19937_64 rng(400 + isManifold);
+      size_t flips = 0;
+      for (int s = 0; s < 300; s++) {
+        Edge e = m->edge(rng() % m->nEdges());
+        flips += m->flip(e, rng() % 2 == 0);
+        check();
+        ASSERT_FALSE(testing::Test::HasFatalFailure());
+        loopsSeen += e.firstVertex() == e.secondVertex();
+      }
+      EXPECT_GT(flips, 50u);
+      EXPECT_EQ(chi(*m), chi0);
+      EXPECT_TRUE(m->isCompressed());
+    }
+  }
+  EXPECT_GT(loopsSeen, 0u); // the sequences do reach loop edges
+}
+
 TEST(MeshMutationRandom, SharedMeshes) {
   MESHQ_REQUIRE_SHARED_MESHES();
   for (const char* name : {"fan3.obj", "hourglass_ico.obj", "triple_vierbein.obj", "moebius.obj", "tet.obj"}) {

@@ -99,7 +99,11 @@ bool SurfaceMesh::flip(Edge e, bool preventSelfEdges) {
   const Vertex c = a3.vertex(), d = b3.vertex();
   if (preventSelfEdges && (c == d || connectingEdge(c, d) != Edge())) return false;
 
-  if (a1.orientation() == b1.orientation()) {
+  // A loop edge (a == b, from an earlier flip without preventSelfEdges) has no direction: both its
+  // halfedges count as aligned, and inverting a face cannot change that, so it is flipped as if its
+  // faces agreed (the combinatorial rotation below is valid either way).
+  const bool isLoop = a1.vertex() == a1.tipVertex();
+  if (a1.orientation() == b1.orientation() && !isLoop) {
     // G only (on M siblings are twins, oriented oppositely): the faces disagree. As the reference
     // does, invert fa, flip the now consistent diamond (which cannot fail: the tests above do not
     // depend on fa's orientation), and invert fa again; a1 stays in fa.
@@ -140,7 +144,7 @@ bool SurfaceMesh::flip(Edge e, bool preventSelfEdges) {
     addToVertexLists(b1);
     // a1 (still e.halfedge()) and b1 run opposite ways, so their orientations stay, except on a
     // loop c -> c (only without preventSelfEdges), where both leave c and so count as aligned.
-    if (c == d) resetSiblingOrientations(e.getIndex());
+    if (c == d || isLoop) resetSiblingOrientations(e.getIndex());
   }
   modificationTickCount++; // no element added or removed: the mesh stays compressed
   return true;
