@@ -4,6 +4,7 @@
 #include "geometrycentral/surface/surface_mesh.h"
 
 #include "mesh/block_scan.h"
+#include "mesh/disjoint_sets.h"
 #include "mesh/fresh_arrays.h"
 #include "mesh/index_grouping.h"
 #include "mesh/mesh_view.h"
@@ -20,24 +21,6 @@
 
 namespace geometrycentral {
 namespace surface {
-
-namespace {
-
-// Union-find with path halving, for component counts.
-struct DisjointSets {
-  std::vector<size_t> parent;
-  explicit DisjointSets(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), size_t(0)); }
-  size_t find(size_t x) {
-    while (parent[x] != x) {
-      parent[x] = parent[parent[x]];
-      x = parent[x];
-    }
-    return x;
-  }
-  void merge(size_t a, size_t b) { parent[find(a)] = find(b); }
-};
-
-} // namespace
 
 SurfaceMesh::SurfaceMesh(bool useImplicitTwin) : useImplicitTwinFlag(useImplicitTwin) {}
 
