@@ -401,6 +401,16 @@ TEST(ManifoldMutation, SeparateEdgeAtBoundaryVertexSplitsIt) {
   }
 }
 
+TEST(ManifoldMutation, SeparateEdgeAtBoundaryVertexOfQuads) {
+  auto mesh = build(meshq_test::planarQuadGrid(3, 3).polygons); // boundary vertex 1, interior 5
+  Edge e = edgeFrom(*mesh, 1, 5);
+  const Counts before(*mesh);
+  mesh->separateEdge(e);
+  expectEdited(*mesh, before, {1, 1, 0, 0});
+  EXPECT_EQ(mesh->boundaryLoop(0).degree(), 14u);
+  EXPECT_EQ(mesh->vertex(1).degree() + mesh->vertex(16).degree(), 3u + 1u);
+}
+
 TEST(ManifoldMutation, SeparateEdgeRefusalsThrowUnchanged) {
   auto mesh = build(kSquare);
   const RawState before(*mesh);
