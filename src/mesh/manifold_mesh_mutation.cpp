@@ -43,11 +43,14 @@ void requireLive(const SurfaceMesh* mesh, const char* op, E e) {
   throw std::runtime_error(std::string(op) + "(" + element + "): " + why);
 }
 
-// Throws unless the face (not a boundary loop) is a triangle.
-void requireTriangle(const char* op, const std::string& element, Face f) {
-  if (f.isTriangle()) return;
-  refuse(op, element, std::to_string(f) + " beside it has degree " + std::to_string(f.degree()) +
-                          ", the operation needs triangles");
+// Throws unless the faces beside the edge (one on a boundary edge) are triangles.
+void requireTrianglesBeside(const char* op, Edge e) {
+  for (Halfedge he : {e.halfedge(), e.halfedge().twin()}) {
+    if (!he.isInterior() || he.face().isTriangle()) continue;
+    refuse(op, std::to_string(e),
+           std::to_string(he.face()) + " beside it has degree " + std::to_string(he.face().degree()) +
+               ", the operation needs triangles");
+  }
 }
 
 } // namespace
@@ -130,9 +133,7 @@ Halfedge ManifoldSurfaceMesh::insertVertexAlongEdge(Edge e) {
 
 Halfedge ManifoldSurfaceMesh::splitEdgeTriangular(Edge e) {
   requireLive(this, "splitEdgeTriangular", e);
-  const std::string name = std::to_string(e);
-  requireTriangle("splitEdgeTriangular", name, e.halfedge().face());
-  if (!e.isBoundary()) requireTriangle("splitEdgeTriangular", name, e.halfedge().twin().face());
+  requireTrianglesBeside("splitEdgeTriangular", e);
 
   Halfedge he = insertVertexAlongEdge(e);
   connectVertices(he, he.next().next()); // the primary face: new face on he's side
@@ -336,9 +337,7 @@ std::tuple<Halfedge, Halfedge> ManifoldSurfaceMesh::separateEdge(Edge e) {
 
 Vertex ManifoldSurfaceMesh::collapseEdgeTriangular(Edge e) {
   requireLive(this, "collapseEdgeTriangular", e);
-  const std::string name = std::to_string(e);
-  requireTriangle("collapseEdgeTriangular", name, e.halfedge().face());
-  if (!e.isBoundary()) requireTriangle("collapseEdgeTriangular", name, e.halfedge().twin().face());
+  requireTrianglesBeside("collapseEdgeTriangular", e);
 
   // True when some path tip -> w -> tail other than around the edge's own triangles exists: the
   // collapse would then pinch the surface (the link condition).
@@ -402,7 +401,7 @@ Vertex ManifoldSurfaceMesh::collapseEdgeTriangular(Edge e) {
   if (pinches(heA0)) return Vertex();
   const size_t degreeA = heA0.vertex().degree();
   if (degreeA < 3) {
-    refuse("collapseEdgeTriangular", name,
+    refuse("collapseEdgeTriangular", std::to_string(e),
            "its endpoint " + std::to_string(heA0.vertex()) + " is interior of degree " + std::to_string(degreeA) +
                ", collapsing needs degree 3 or more");
   }
