@@ -63,7 +63,8 @@ public:
   // vertex is split in two and the cut joins its boundary loop (V + 1, E + 1). Returns the interior
   // halfedges of the two boundary edges: the first on e.halfedge()'s face, the second on its twin's.
   // Throws on a boundary edge and when both endpoints are on the boundary (as the reference: cutting
-  // there would merge two loops or split a component, which is not implemented).
+  // there would merge two loops or split a component, which is not implemented). Polygons are
+  // fine (the reference's vertex split walks triangles only).
   std::tuple<Halfedge, Halfedge> separateEdge(Edge e);
   // Collapses the edge of a triangle mesh: one endpoint (the tail of e.halfedge(), or the tip when
   // the tail is on the boundary and the edge interior) merges into the other, which is returned; the
@@ -78,8 +79,8 @@ public:
   // Removes an interior vertex and its edges, merging its faces into one (the face of
   // v.halfedge()), which is returned; Face() when that is impossible (the mesh is then unchanged):
   // an edge or a vertex would occur twice on the merged face, or it would have fewer than three
-  // sides (the reference makes such a face). Throws on a boundary vertex (not
-  // implemented, as in the reference).
+  // sides (the reference makes such a face). Throws on a boundary vertex (not implemented, as in
+  // the reference).
   Face removeVertex(Vertex v);
   // Mirrors an interior edge: its two halfedges exchange places (e.halfedge() then runs the other
   // way, in the other face); vertex and face halfedge() follow. Returns e.halfedge(). Keeps the
@@ -92,8 +93,9 @@ public:
   Face removeEdge(Edge e);
   // Removes a face with exactly one edge on the boundary, growing the hole; returns false (the mesh
   // unchanged) when that is impossible: another vertex of the face is on the boundary (the result
-  // would be a bowtie), or the face has two or more boundary edges (ears and whole components are
-  // not implemented, as in the reference). Throws on a face with no boundary edge.
+  // would be a bowtie; the reference checks only the corner before the boundary edge, which on a
+  // triangle is the same), or the face has two or more boundary edges (ears and whole components
+  // are not implemented, as in the reference). Throws on a face with no boundary edge.
   bool removeFaceAlongBoundary(Face f);
   // Fan-triangulates a face from f.halfedge().vertex(); returns all resulting faces (f first, then
   // the new ones in fan order from f.halfedge(); f ends as the last triangle of the fan). A triangle
