@@ -574,6 +574,24 @@ TEST(ManifoldMutation, RemoveEdgeRefusals) {
   const RawState before(*mesh);
   EXPECT_EQ(mesh->removeEdge(spike), Face());
   EXPECT_TRUE(RawState(*mesh) == before);
+  // The quad (b, c, a, c) passes twice through c, on the two spikes c-a and c-b. Switching a spike
+  // (its halfedges both in the quad) points quad.halfedge() at the spike's old halfedge().
+  std::vector<size_t> corners = faceVertices(quad);
+  ASSERT_EQ(corners.size(), 4u);
+  const size_t c = corners[0] == corners[2] ? corners[0] : corners[1];
+  Edge s1 = spike;
+  if (s1.halfedge().vertex().getIndex() != c) mesh->switchHalfedgeSides(s1);
+  mesh->switchHalfedgeSides(s1);
+  ASSERT_NO_THROW(mesh->validateConnectivity());
+  ASSERT_EQ(quad.halfedge().vertex().getIndex(), c);
+  const RawState fromC(*mesh);
+  EXPECT_NE(errorOf([&] { mesh->triangulate(quad); }).find("passes twice through v_" + std::to_string(c)),
+            std::string::npos);
+  EXPECT_TRUE(RawState(*mesh) == fromC);
+  mesh->switchHalfedgeSides(s1); // now from the spike's other end
+  ASSERT_NE(quad.halfedge().vertex().getIndex(), c);
+  EXPECT_EQ(mesh->triangulate(quad).size(), 2u);
+  ASSERT_NO_THROW(mesh->validateConnectivity());
 
   auto square = build(kSquare);
   Edge boundary = edgeFrom(*square, 0, 1);

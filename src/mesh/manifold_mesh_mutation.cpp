@@ -67,10 +67,14 @@ void ManifoldSurfaceMesh::exchangeHalfedgeSides(Edge e) {
   const size_t vA = heVertexArr[he], vB = heVertexArr[heT];
   const bool fAIsLoop = fA >= nFacesFillCount, fBIsLoop = fB >= nFacesFillCount;
 
-  heNextArr[he] = heTN;
-  heNextArr[heTP] = he;
-  heNextArr[heT] = heN;
-  heNextArr[heP] = heT;
+  // The next() links relabelled by the swap s of he and heT: next'(s(x)) = s(next(x)) for x = he,
+  // heT and their predecessors (one of which may be the other halfedge, at a vertex of degree 1).
+  auto s = [&](size_t x) { return x == he ? heT : x == heT ? he : x; };
+  const size_t nextHe = s(heTN), nextHeT = s(heN), prevHe = s(heTP), prevHeT = s(heP);
+  heNextArr[prevHe] = he;
+  heNextArr[prevHeT] = heT;
+  heNextArr[he] = nextHe;
+  heNextArr[heT] = nextHeT;
   heFaceArr[he] = fB;
   heFaceArr[heT] = fA;
   heVertexArr[he] = vB;
@@ -225,6 +229,12 @@ std::vector<Face> ManifoldSurfaceMesh::triangulate(Face f) {
 
   std::vector<Halfedge> sides;
   for (Halfedge he : f.adjacentHalfedges()) sides.push_back(he);
+  // Every diagonal leaves sides[0]'s tail: it must not come round again (a degenerate face).
+  for (size_t i = 2; i + 1 < sides.size(); i++) {
+    if (sides[i].vertex() != sides[0].vertex()) continue;
+    refuse("triangulate", std::to_string(f),
+           "the face passes twice through " + std::to_string(sides[0].vertex()) + ", a fan from it would make a loop");
+  }
   std::vector<Face> allFaces{f};
   // Fan from sides[0]'s tail: each connectVertices cuts off the triangle (v0, v_{i-1}, v_i) as a new face.
   Halfedge connectHe = f.halfedge();
