@@ -83,9 +83,9 @@ public:
   // the reference).
   Face removeVertex(Vertex v);
   // Mirrors an interior edge: its two halfedges exchange places (e.halfedge() then runs the other
-  // way, in the other face); vertex and face halfedge() follow. Returns e.halfedge(). Keeps the
-  // mesh compressed (no element is created or removed). Throws on a boundary edge, whose
-  // e.halfedge() would become exterior.
+  // way, in the other face; also for a spike, both of whose halfedges lie in one face); vertex and
+  // face halfedge() follow. Returns e.halfedge(). Keeps the mesh compressed (no element is created
+  // or removed). Throws on a boundary edge, whose e.halfedge() would become exterior.
   Halfedge switchHalfedgeSides(Edge e);
   // Removes an interior edge, merging its two faces into the face of e.halfedge(), which is
   // returned; Face() when impossible (the same face on both sides, or e occurring twice around
@@ -99,7 +99,8 @@ public:
   bool removeFaceAlongBoundary(Face f);
   // Fan-triangulates a face from f.halfedge().vertex(); returns all resulting faces (f first, then
   // the new ones in fan order from f.halfedge(); f ends as the last triangle of the fan). A triangle
-  // is returned as is. Throws on a boundary loop's face.
+  // is returned as is. Throws on a boundary loop's face, and when the fan's apex recurs on the face
+  // (a degenerate face; the fan would join the apex to itself).
   std::vector<Face> triangulate(Face f);
 
   // No-ops: a manifold mesh is edge-manifold, vertex-manifold and oriented.
