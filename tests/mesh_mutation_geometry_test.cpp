@@ -91,12 +91,12 @@ void expectSameQuantities(ManifoldSurfaceMesh& mesh, VertexPositionGeometry& g, 
   VertexData<size_t> vi = mesh.getVertexIndices();
   std::map<std::pair<size_t, size_t>, double> freshLength, freshCotan;
   for (Edge e : fresh.mesh->edges()) {
-    auto key = std::minmax(e.firstVertex().getIndex(), e.secondVertex().getIndex());
+    const std::pair<size_t, size_t> key = std::minmax(e.firstVertex().getIndex(), e.secondVertex().getIndex());
     freshLength[key] = f.edgeLengths[e];
     freshCotan[key] = f.edgeCotanWeights[e];
   }
   for (Edge e : mesh.edges()) {
-    auto key = std::minmax(vi[e.firstVertex()], vi[e.secondVertex()]);
+    const std::pair<size_t, size_t> key = std::minmax(vi[e.firstVertex()], vi[e.secondVertex()]);
     ASSERT_EQ(freshLength.count(key), 1u);
     EXPECT_EQ(g.edgeLengths[e], freshLength[key]);
     EXPECT_LT(relativeError(g.edgeCotanWeights[e], freshCotan[key]), 1e-12);
