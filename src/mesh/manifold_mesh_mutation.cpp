@@ -151,16 +151,16 @@ Halfedge ManifoldSurfaceMesh::splitEdgeTriangular(Edge e) {
 Halfedge ManifoldSurfaceMesh::connectVertices(Halfedge heA, Halfedge heB) {
   requireLive(this, "connectVertices", heA);
   requireLive(this, "connectVertices", heB);
-  const std::string name = std::to_string(heA) + ", " + std::to_string(heB);
-  if (!heA.isInterior()) refuse("connectVertices", name, "the halfedges lie on a boundary loop, not in a face");
+  auto name = [&] { return std::to_string(heA) + ", " + std::to_string(heB); }; // built only to report
+  if (!heA.isInterior()) refuse("connectVertices", name(), "the halfedges lie on a boundary loop, not in a face");
   if (heA.face() != heB.face()) {
-    refuse("connectVertices", name,
+    refuse("connectVertices", name(),
            "the halfedges lie in different faces (" + std::to_string(heA.face()) + ", " + std::to_string(heB.face()) +
                ")");
   }
-  if (heA == heB || heA.vertex() == heB.vertex()) refuse("connectVertices", name, "cannot connect a vertex to itself");
+  if (heA == heB || heA.vertex() == heB.vertex()) refuse("connectVertices", name(), "cannot connect a vertex to itself");
   if (heA.next() == heB || heB.next() == heA) {
-    refuse("connectVertices", name, "the vertices are adjacent in " + std::to_string(heA.face()));
+    refuse("connectVertices", name(), "the vertices are adjacent in " + std::to_string(heA.face()));
   }
 
   Halfedge heAPrev = heA.prevOrbitFace();
@@ -258,14 +258,13 @@ Halfedge ManifoldSurfaceMesh::switchHalfedgeSides(Edge e) {
 
 std::tuple<Halfedge, Halfedge> ManifoldSurfaceMesh::separateEdge(Edge e) {
   requireLive(this, "separateEdge", e);
-  const std::string name = std::to_string(e);
-  if (e.isBoundary()) refuse("separateEdge", name, "the edge is already on the boundary");
+  if (e.isBoundary()) refuse("separateEdge", std::to_string(e), "the edge is already on the boundary");
 
   Halfedge he = e.halfedge();
   Vertex vA = he.vertex(), vB = he.twin().vertex();
   bool vAIsBoundary = vA.isBoundary(), vBIsBoundary = vB.isBoundary();
   if (vAIsBoundary && vBIsBoundary) {
-    refuse("separateEdge", name,
+    refuse("separateEdge", std::to_string(e),
            "both endpoints are on the boundary: the cut would merge two boundary loops or split a component, which is "
            "not implemented");
   }
@@ -549,8 +548,7 @@ Face ManifoldSurfaceMesh::removeVertex(Vertex v) {
 
 bool ManifoldSurfaceMesh::removeFaceAlongBoundary(Face f) {
   requireLive(this, "removeFaceAlongBoundary", f);
-  const std::string name = std::to_string(f);
-  if (f.isBoundaryLoop()) refuse("removeFaceAlongBoundary", name, "the face is a boundary loop");
+  if (f.isBoundaryLoop()) refuse("removeFaceAlongBoundary", std::to_string(f), "the face is a boundary loop");
 
   Halfedge heB;
   size_t bCount = 0;
@@ -560,7 +558,7 @@ bool ManifoldSurfaceMesh::removeFaceAlongBoundary(Face f) {
       heB = he;
     }
   }
-  if (bCount == 0) refuse("removeFaceAlongBoundary", name, "the face has no boundary edge");
+  if (bCount == 0) refuse("removeFaceAlongBoundary", std::to_string(f), "the face has no boundary edge");
   if (bCount > 1) return false; // ears and whole components: not implemented (as in the reference)
 
   // heB (u -> w) is the boundary side, heT its exterior twin. The other sides of f, heBNext ...

@@ -342,7 +342,6 @@ void ManifoldSurfaceMesh::buildFromTwinSides(const Polygons& polygons, size_t nV
   nInteriorHalfedgesCount = nS;
   nVerticesCount = nV;
   nEdgesCount = nE;
-  nEdgesCapacityCount = nE;
   nFacesCount = nF;
   nBoundaryLoopsCount = nBL;
   setFillCountsToCounts();

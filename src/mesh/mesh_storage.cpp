@@ -156,7 +156,7 @@ void SurfaceMesh::expandFaceStorage() {
     fHalfedgeArr[newSize - 1 - bl] = fHalfedgeArr[oldSize - 1 - bl];
     fHalfedgeArr[oldSize - 1 - bl] = INVALID_IND;
   }
-  if (useImplicitTwinFlag) {
+  if (useImplicitTwinFlag && nBoundaryLoopsFillCount > 0) { // exterior halfedges name their loop's slot
     for (size_t h = 0; h < nHalfedgesFillCount; h++) {
       if (heNextArr[h] != INVALID_IND && heFaceArr[h] != INVALID_IND && heFaceArr[h] >= nFacesFillCount) {
         heFaceArr[h] += shift;

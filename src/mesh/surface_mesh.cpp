@@ -169,7 +169,6 @@ void SurfaceMesh::buildGeneral(const Polygons& polygons) {
   nInteriorHalfedgesCount = nH;
   nVerticesCount = nV;
   nEdgesCount = eHalfedgeArr.size();
-  nEdgesCapacityCount = nEdgesCount;
   nFacesCount = nF;
   setFillCountsToCounts();
 }

@@ -39,9 +39,9 @@ std::string nameOf(E e) {
 
 // Throws std::invalid_argument "op(f_12): ..." unless e is a live element of `mesh`.
 template <typename E>
-void requireLive(const SurfaceMesh& mesh, const std::string& op, E e) {
+void requireLive(const SurfaceMesh& mesh, const char* op, E e) {
   if (e.getMesh() != &mesh || e.getIndex() >= indexSizeOf(mesh, e) || e.isDead()) {
-    throw std::invalid_argument(op + "(" + nameOf(e) + "): not a live element of this mesh" +
+    throw std::invalid_argument(std::string(op) + "(" + nameOf(e) + "): not a live element of this mesh" +
                                 (e.getMesh() != &mesh && e.getMesh() != nullptr ? " (it belongs to another mesh)" : ""));
   }
 }
