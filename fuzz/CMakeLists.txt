@@ -6,8 +6,9 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
 endif()
 
 file(GLOB MESHQ_FUZZ_IO_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/io/*.cpp)
-# meshio.cpp builds SurfaceMesh objects; the fuzzers exercise the parsers only.
-list(FILTER MESHQ_FUZZ_IO_SOURCES EXCLUDE REGEX "/meshio\\.cpp$")
+# meshio.cpp and rich_surface_mesh_data.cpp build meshes and geometries; the fuzzers exercise the
+# parsers only.
+list(FILTER MESHQ_FUZZ_IO_SOURCES EXCLUDE REGEX "/(meshio|rich_surface_mesh_data)\\.cpp$")
 # What the readers use outside src/io: fresh (pooled, huge-page advised) buffers and the
 # polygon-soup checks shared with mesh construction.
 list(APPEND MESHQ_FUZZ_IO_SOURCES

@@ -24,7 +24,7 @@
 
 namespace geometrycentral {
 namespace surface {
-class PlyData;               // geometrycentral/surface/rich_surface_mesh_data.h
+class PlyData;               // geometrycentral/surface/ply_data.h
 enum class PlyDataFormat;
 namespace io {
 
@@ -162,6 +162,9 @@ void writeStl(const SimplePolygonMesh& mesh, std::ostream& out, bool binary);
 
 // Writes `mesh` as `type` (checked with checkMeshType); binary for ply and stl.
 void writeMesh(const SimplePolygonMesh& mesh, std::ostream& out, const std::string& type);
+
+// "a, b, c" ("none" when empty), for messages that list a PLY file's elements or properties.
+std::string joinNames(const std::vector<std::string>& names);
 
 } // namespace io
 } // namespace surface

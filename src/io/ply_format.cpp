@@ -13,9 +13,9 @@
 // file (each record needs a minimum size), so absurd counts fail fast; faces are reserved only as
 // far as the file could hold valid (3-vertex) faces.
 // readPlyData / writePlyData read and write every element and property of a file as a PlyData
-// (rich_surface_mesh_data.h) with the same header parser, body readers and checks.
+// (ply_data.h) with the same header parser, body readers and checks.
 
-#include "geometrycentral/surface/rich_surface_mesh_data.h"
+#include "geometrycentral/surface/ply_data.h"
 
 #include "io/flat_soup.h"
 #include "io/mesh_formats.h"
@@ -33,7 +33,7 @@ namespace io {
 
 namespace {
 
-using PlyType = PlyScalarType; // the public enum of rich_surface_mesh_data.h
+using PlyType = PlyScalarType; // the public enum of ply_data.h
 
 size_t typeSize(PlyType t) {
   switch (t) {
@@ -805,7 +805,7 @@ void writePly(const SimplePolygonMesh& mesh, std::ostream& os, bool binary, cons
 }
 
 
-// ---------------------------------------------------------------- PlyData (rich_surface_mesh_data.h)
+// ---------------------------------------------------------------- PlyData (ply_data.h)
 
 namespace {
 

@@ -1,74 +1,10 @@
 #pragma once
-// Template members of PlyElement and RichSurfaceMeshData (declared in rich_surface_mesh_data.h).
+// Template members of RichSurfaceMeshData (declared in rich_surface_mesh_data.h).
 
 #include <algorithm>
 
 namespace geometrycentral {
 namespace surface {
-
-namespace detail {
-template <typename T>
-struct PlyListItem {
-  static constexpr bool isList = false;
-  using type = T;
-};
-template <typename T, typename A>
-struct PlyListItem<std::vector<T, A>> {
-  static constexpr bool isList = true;
-  using type = T;
-};
-} // namespace detail
-
-// ---------------------------------------------------------------- PlyElement
-
-template <typename T>
-std::vector<T> PlyElement::getProperty(const std::string& propertyName) const {
-  static_assert(PlyTypeOf<T>::exists, "PLY properties are char, uchar, short, ushort, int, uint, float or double");
-  const PlyProperty& p = propertyToRead(propertyName, PlyTypeOf<T>::type, false);
-  std::vector<T> out(p.values.size());
-  for (size_t i = 0; i < out.size(); i++) out[i] = static_cast<T>(p.values[i]);
-  return out;
-}
-
-template <typename T>
-std::vector<std::vector<T>> PlyElement::getListProperty(const std::string& propertyName) const {
-  static_assert(PlyTypeOf<T>::exists, "PLY list items are char, uchar, short, ushort, int, uint, float or double");
-  const PlyProperty& p = propertyToRead(propertyName, PlyTypeOf<T>::type, true);
-  std::vector<std::vector<T>> out(count);
-  for (size_t r = 0; r < count; r++) {
-    out[r].reserve(p.listStart[r + 1] - p.listStart[r]);
-    for (size_t i = p.listStart[r]; i < p.listStart[r + 1]; i++) out[r].push_back(static_cast<T>(p.values[i]));
-  }
-  return out;
-}
-
-template <typename T>
-void PlyElement::addProperty(const std::string& propertyName, const std::vector<T>& data) {
-  static_assert(PlyTypeOf<T>::exists, "PLY properties are char, uchar, short, ushort, int, uint, float or double");
-  PlyProperty& p = propertyToWrite(propertyName, data.size());
-  p.type = PlyTypeOf<T>::type;
-  p.isList = false;
-  p.values.assign(data.begin(), data.end());
-  p.listStart.clear();
-}
-
-template <typename T>
-void PlyElement::addListProperty(const std::string& propertyName, const std::vector<std::vector<T>>& data) {
-  static_assert(PlyTypeOf<T>::exists, "PLY list items are char, uchar, short, ushort, int, uint, float or double");
-  PlyProperty& p = propertyToWrite(propertyName, data.size());
-  p.type = PlyTypeOf<T>::type;
-  p.isList = true;
-  p.values.clear();
-  p.listStart.assign(1, 0);
-  size_t longest = 0;
-  for (const std::vector<T>& list : data) {
-    p.values.insert(p.values.end(), list.begin(), list.end());
-    p.listStart.push_back(p.values.size());
-    longest = std::max(longest, list.size());
-  }
-  if (longest > 4294967295ull) throw std::runtime_error("PLY list property '" + propertyName + "': a list is too long");
-  p.countType = longest <= 255 ? PlyScalarType::UInt8 : PlyScalarType::UInt32;
-}
 
 // ---------------------------------------------------------------- RichSurfaceMeshData
 
