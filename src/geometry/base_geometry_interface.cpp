@@ -14,6 +14,16 @@ namespace surface {
 
 BaseGeometryInterface::BaseGeometryInterface(SurfaceMesh& mesh_) : mesh(mesh_) {}
 
+namespace {
+// Frees the compressed copy of an edited mesh (computeOnCompactCopy), its geometry first.
+void dropCompactCopy(std::unique_ptr<BaseGeometryInterface>& geometry, std::unique_ptr<CompactMeshMaps>& maps,
+                     std::unique_ptr<SurfaceMesh>& compactMesh) {
+  geometry.reset();
+  maps.reset();
+  compactMesh.reset();
+}
+} // namespace
+
 BaseGeometryInterface::~BaseGeometryInterface() {}
 
 // Marks everything stale, then recomputes the required quantities in declaration order. One that
@@ -21,7 +31,7 @@ BaseGeometryInterface::~BaseGeometryInterface() {}
 // others are still recomputed; the first exception is rethrown once all have been tried.
 void BaseGeometryInterface::refreshQuantities() {
   std::lock_guard<std::recursive_mutex> lock(cacheMutex);
-  compactGeometry.reset(); // the input or the mesh may have changed
+  dropCompactCopy(compactGeometry, compactMaps, compactMesh); // the input or the mesh may have changed
   for (DependentQuantity* q : quantities) q->computed = false;
   std::exception_ptr firstError;
   for (DependentQuantity* q : quantities) {
@@ -37,11 +47,11 @@ void BaseGeometryInterface::refreshQuantities() {
 
 void BaseGeometryInterface::purgeQuantities() {
   std::lock_guard<std::recursive_mutex> lock(cacheMutex);
-  compactGeometry.reset();
-  compactMesh.reset();
-  compactMaps.reset();
+  dropCompactCopy(compactGeometry, compactMaps, compactMesh);
   for (DependentQuantity* q : quantities) q->clearIfNotRequired();
 }
+
+
 
 namespace {
 
@@ -71,7 +81,7 @@ bool BaseGeometryInterface::computeOnCompactCopy(DependentQuantity& node) {
   if (mesh.isCompressed() || !node.clearable) return false;
   std::lock_guard<std::recursive_mutex> lock(cacheMutex);
   if (!compactGeometry || compactMeshTick != mesh.modificationTick()) {
-    compactGeometry.reset();
+    dropCompactCopy(compactGeometry, compactMaps, compactMesh);
     compactMaps.reset(new CompactMeshMaps());
     compactMesh = compressedCopy(mesh, *compactMaps);
     compactGeometry = makeCompactGeometry(*compactMesh, *compactMaps);
