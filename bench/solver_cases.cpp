@@ -8,14 +8,7 @@
 #include <memory>
 
 namespace bench {
-namespace {
 
-struct SolverInputs {
-  SparseMatrix<double> A, M;
-  Vector<double> rhs;
-};
-
-// L + 1e-8 M and the right-hand side M·(vertex z coordinate), for the loaded manifold mesh.
 SolverInputs& solverInputs(const std::string& meshName) {
   static std::string cachedName;
   static std::unique_ptr<SolverInputs> cached;
@@ -36,6 +29,8 @@ SolverInputs& solverInputs(const std::string& meshName) {
   }
   return *cached;
 }
+
+namespace {
 
 void setCounters(benchmark::State& state, const std::string& meshName, const SolverInputs& in) {
   state.counters["faces"] = static_cast<double>(benchMesh(meshName).soup.nFaces());

@@ -8,6 +8,7 @@
 
 #include "bench_meshes.h"
 #include "bench_support.h"
+#include "solver_cases.h"
 
 #include <cholmod.h>
 
@@ -16,32 +17,6 @@
 
 namespace bench {
 namespace {
-
-struct BareSystem {
-  SparseMatrix<double> A;
-  Vector<double> rhs;
-};
-
-// L + 1e-8 M and M z, as in solver_cases.cpp.
-const BareSystem& bareSystem(const std::string& meshName) {
-  static std::string cachedName;
-  static std::unique_ptr<BareSystem> cached;
-  if (!cached || cachedName != meshName) {
-    cached.reset();
-    BenchMesh& mesh = benchMesh(meshName);
-    VertexPositionGeometry geometry(mesh.mesh(true), mesh.positions(true));
-    geometry.requireCotanLaplacian();
-    geometry.requireVertexLumpedMassMatrix();
-    cached = std::make_unique<BareSystem>();
-    cached->A = geometry.cotanLaplacian + 1e-8 * geometry.vertexLumpedMassMatrix;
-    cached->A.makeCompressed();
-    Vector<double> z(mesh.positions(true).size());
-    for (size_t i = 0; i < mesh.positions(true).size(); i++) z[i] = mesh.positions(true)[i].z;
-    cached->rhs = geometry.vertexLumpedMassMatrix * z;
-    cachedName = meshName;
-  }
-  return *cached;
-}
 
 // One CHOLMOD session: the factor of A and the solve of A x = b.
 class BareCholmod {
@@ -95,7 +70,7 @@ private:
 void registerBareSolverBenchmarks(const std::string& meshName) {
   const std::string suffix = "/" + meshName;
   addBenchmark("bare-solver/factor-solve" + suffix, [=](benchmark::State& state) {
-    const BareSystem& sys = bareSystem(meshName);
+    const SolverInputs& sys = solverInputs(meshName);
     state.counters["rows"] = static_cast<double>(sys.A.rows());
     for (auto _ : state) {
       Vector<double> x;
@@ -104,7 +79,7 @@ void registerBareSolverBenchmarks(const std::string& meshName) {
     }
   });
   addBenchmark("bare-solver/resolve" + suffix, [=](benchmark::State& state) {
-    const BareSystem& sys = bareSystem(meshName);
+    const SolverInputs& sys = solverInputs(meshName);
     state.counters["rows"] = static_cast<double>(sys.A.rows());
     BareCholmod cholmod(sys.A);
     Vector<double> x;
