@@ -10,6 +10,7 @@
 
 #include "geometrycentral/numerical/linear_algebra_utilities.h"
 #include "geometrycentral/surface/meshio.h"
+#include "geometrycentral/utilities/parallel.h"
 #include "numerical/solver_backend.h"
 #include "test_support.h"
 
@@ -19,6 +20,7 @@
 
 #include <cmath>
 #include <complex>
+#include <cstring>
 #include <functional>
 #include <random>
 #include <thread>
@@ -495,6 +497,33 @@ TEST(LinearSolvers, TwoSolversInTwoThreads) {
     EXPECT_LT(relativeDifference(xC, serialC), 1e-14);
     EXPECT_LT(backwardError(A, xA, b), 1e-14);
     EXPECT_LT(backwardError(C, xC, bc), 1e-14);
+    return 0;
+  });
+}
+
+// ---- Thread counts: the library's thread count (which also decides whether CHOLMOD's internal
+// OpenMP loops run on the calling thread alone) changes no bit of a solution or an eigenvector.
+TEST(LinearSolvers, ResultsAreBitwiseIdenticalForAnyThreadCount) {
+  Operators o = icosphereOperators(5); // 10,242 vertices: supernodes large enough for CHOLMOD's loops
+  SparseMatrix<double> A = shifted(o.L, o.M, 1e-8);
+  Vector<double> b = randomVector<double>(A.rows(), 18);
+  onEachBackend([&](Backend) {
+    const int before = getNumThreads();
+    std::vector<Vector<double>> solutions, eigenvectors;
+    for (int threads : {1, 2, 3}) {
+      setNumThreads(threads);
+      solutions.push_back(solvePositiveDefinite(A, b));
+      for (Vector<double>& v : smallestKEigenvectorsPositiveDefinite(A, o.M, 6, 20)) eigenvectors.push_back(v);
+    }
+    setNumThreads(before);
+    for (size_t i = 1; i < solutions.size(); i++) {
+      EXPECT_EQ(0, std::memcmp(solutions[0].data(), solutions[i].data(), sizeof(double) * solutions[0].size()));
+    }
+    for (size_t i = 6; i < eigenvectors.size(); i++) {
+      const Vector<double>& first = eigenvectors[i % 6];
+      EXPECT_EQ(0, std::memcmp(first.data(), eigenvectors[i].data(), sizeof(double) * first.size())) << "vector " << i;
+    }
+    EXPECT_LT(backwardError(A, solutions[0], b), 1e-14);
     return 0;
   });
 }

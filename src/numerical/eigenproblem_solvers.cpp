@@ -3,9 +3,13 @@
 //
 // smallestKEigenvectorsPositiveDefinite is block inverse iteration with Rayleigh–Ritz projection
 // (subspace iteration; Y. Saad, "Numerical Methods for Large Eigenvalue Problems", 2nd ed., SIAM
-// 2011, §5.2): X ← E⁻¹ M X solved for all k columns at once, M-orthonormalised by modified
-// Gram–Schmidt (two passes, for orthogonality to working precision), then rotated to the Ritz
-// vectors of the k×k problem Xᴴ E X. Column j converges at the rate λ_j / λ_{k+1} per step, at least
+// 2011, §5.2): X ← E⁻¹ M X solved for all k columns at once, M-orthonormalised, then rotated to the
+// Ritz vectors of the k×k problem Xᴴ E X. The orthonormalisation is Cholesky QR applied twice
+// (CholeskyQR2: Y. Yamamoto et al., "Roundoff error analysis of the CholeskyQR2 algorithm", ETNA 44,
+// 2015), which reads the tall blocks a few times instead of k² times, with the columns scaled to
+// unit M-norm first so that the very different eigenvalue scales of the columns do not matter;
+// blocks whose columns are too close to dependent for it (the first step from the random start)
+// fall back to modified Gram–Schmidt in two passes. Column j converges at the rate λ_j / λ_{k+1} per step, at least
 // as fast as the one-vector-at-a-time deflated iteration, and one block solve costs much less than k
 // single solves (the factor is read once).
 
@@ -13,6 +17,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <complex>
@@ -79,11 +84,67 @@ void massNormalize(const std::string& who, Vector<T>& x, const SparseMatrix<T>& 
   x /= static_cast<RealOf<T>>(s);
 }
 
-// Makes the columns of Y M-orthonormal in place, keeping MY = M Y. A column that is numerically in
-// the span of the previous ones (less than 1e-12 of its M-norm left after the projections, so that
+// The tall N×k blocks are processed by row blocks of this height: each product sums block by block
+// in a fixed order (the result does not depend on the thread count) while the block is in cache.
+constexpr Eigen::Index kRowBlock = 2048;
+
+// Aᴴ B for tall A and B of the same height.
+template <typename T>
+DenseMatrix<T> tallInnerProducts(const DenseMatrix<T>& A, const DenseMatrix<T>& B) {
+  DenseMatrix<T> G = DenseMatrix<T>::Zero(A.cols(), B.cols());
+  for (Eigen::Index r = 0; r < A.rows(); r += kRowBlock) {
+    const Eigen::Index h = std::min(kRowBlock, A.rows() - r);
+    G.noalias() += A.middleRows(r, h).adjoint().lazyProduct(B.middleRows(r, h));
+  }
+  return G;
+}
+
+// out = A S for tall A and a small square S (out keeps its storage when it has A's shape).
+template <typename T>
+void tallTimesSmall(const DenseMatrix<T>& A, const DenseMatrix<T>& S, DenseMatrix<T>& out) {
+  out.resize(A.rows(), S.cols());
+  for (Eigen::Index r = 0; r < A.rows(); r += kRowBlock) {
+    const Eigen::Index h = std::min(kRowBlock, A.rows() - r);
+    out.middleRows(r, h).noalias() = A.middleRows(r, h).lazyProduct(S);
+  }
+}
+
+// One Cholesky QR pass: with D = diag(G)^(-1/2) for G = Yᴴ M Y and D G D = Uᴴ U (U upper
+// triangular), Y ← Y D U⁻¹ is M-orthonormal up to rounding of order ε κ(Y D)². Returns false and
+// leaves Y and MY as they were when G has a non-positive or non-finite diagonal, or when U's smallest
+// pivot is below 1e-6 (κ(Y D) above ~1e6: two passes would not reach working precision).
+template <typename T>
+bool choleskyQrPass(DenseMatrix<T>& Y, DenseMatrix<T>& MY, DenseMatrix<T>& scratch) {
+  const Eigen::Index k = Y.cols();
+  DenseMatrix<T> G = tallInnerProducts(Y, MY);
+  Vector<T> d(k);
+  for (Eigen::Index j = 0; j < k; j++) {
+    const double g = std::real(static_cast<std::complex<double>>(G(j, j)));
+    if (!(g > 0) || !std::isfinite(g)) return false;
+    d(j) = static_cast<T>(1 / std::sqrt(g));
+  }
+  G = d.asDiagonal() * G * d.asDiagonal();
+  G = (0.5 * (G + G.adjoint())).eval();
+  Eigen::LLT<DenseMatrix<T>> cholesky(G);
+  if (cholesky.info() != Eigen::Success) return false;
+  DenseMatrix<T> U = cholesky.matrixU();
+  for (Eigen::Index j = 0; j < k; j++) {
+    if (!(std::abs(U(j, j)) >= 1e-6)) return false;
+  }
+  const DenseMatrix<T> transform = d.asDiagonal() * U.template triangularView<Eigen::Upper>().solve(
+                                                         DenseMatrix<T>::Identity(k, k));
+  tallTimesSmall(Y, transform, scratch);
+  Y.swap(scratch);
+  tallTimesSmall(MY, transform, scratch);
+  MY.swap(scratch);
+  return true;
+}
+
+// Makes the columns of Y M-orthonormal in place by modified Gram–Schmidt, keeping MY = M Y. A
+// column that is numerically in the span of the previous ones (less than 1e-12 of its M-norm left after the projections, so that
 // what is left is mostly rounding) is replaced by a fresh pseudo-random one and orthonormalised.
 template <typename T>
-void massOrthonormalize(const std::string& who, DenseMatrix<T>& Y, DenseMatrix<T>& MY, const SparseMatrix<T>& M) {
+void gramSchmidt(const std::string& who, DenseMatrix<T>& Y, DenseMatrix<T>& MY, const SparseMatrix<T>& M) {
   const Eigen::Index k = Y.cols();
   for (Eigen::Index j = 0; j < k; j++) {
     for (int attempt = 0;; attempt++) {
@@ -109,6 +170,15 @@ void massOrthonormalize(const std::string& who, DenseMatrix<T>& Y, DenseMatrix<T
   }
 }
 
+// Makes the columns of Y M-orthonormal in place, keeping MY = M Y: two Cholesky QR passes, or
+// Gram–Schmidt where the columns are too close to dependent for them.
+template <typename T>
+void massOrthonormalize(const std::string& who, DenseMatrix<T>& Y, DenseMatrix<T>& MY, const SparseMatrix<T>& M,
+                        DenseMatrix<T>& scratch) {
+  if (choleskyQrPass(Y, MY, scratch) && choleskyQrPass(Y, MY, scratch)) return;
+  gramSchmidt(who, Y, MY, M);
+}
+
 // The block iteration shared by the fixed-count and the tolerance variants: runs steps until
 // done(X) says so (X M-orthonormal Ritz vectors, ascending Ritz values).
 template <typename T, typename Done>
@@ -122,27 +192,25 @@ std::vector<Vector<T>> subspaceIteration(const std::string& who, SparseMatrix<T>
   }
   PositiveDefiniteSolver<T> solver(E);
 
+  // The N×k blocks are allocated once; the small products are coefficient-wise (lazyProduct) over
+  // row blocks: Eigen's blocked GEMM would run on OpenMP threads, whose sums depend on the thread
+  // count, and costs more than it saves at k ≤ ~50.
   DenseMatrix<T> X = randomStart<T>(N, k);
-  DenseMatrix<T> MX = M * X;
-  massOrthonormalize(who, X, MX, M);
-  DenseMatrix<T> Y;
+  DenseMatrix<T> MX(N, k), Y(N, k), MY(N, k), EY(N, k), scratch(N, k);
+  MX.noalias() = M * X;
+  massOrthonormalize(who, X, MX, M, scratch);
   for (size_t step = 0; !done(X, step); step++) {
     solver.solve(Y, MX);
-    DenseMatrix<T> MY = M * Y;
-    massOrthonormalize(who, Y, MY, M);
-    // Rayleigh–Ritz: H = Yᴴ E Y (Hermitian up to rounding), H = V Λ Vᴴ, X = Y V. The small products
-    // are coefficient-wise (dot products, lazyProduct): Eigen's blocked GEMM would run on OpenMP
-    // threads, whose sums depend on the thread count and which cost more than they save at k ≤ ~50.
-    DenseMatrix<T> EY = E * Y;
-    DenseMatrix<T> H(k, k);
-    for (size_t i = 0; i < k; i++) {
-      for (size_t j = 0; j < k; j++) H(i, j) = Y.col(i).dot(EY.col(j));
-    }
+    MY.noalias() = M * Y;
+    massOrthonormalize(who, Y, MY, M, scratch);
+    // Rayleigh–Ritz: H = Yᴴ E Y (Hermitian up to rounding), H = V Λ Vᴴ, X = Y V.
+    EY.noalias() = E * Y;
+    DenseMatrix<T> H = tallInnerProducts(Y, EY);
     H = (0.5 * (H + H.adjoint())).eval();
     Eigen::SelfAdjointEigenSolver<DenseMatrix<T>> ritz(H);
     if (ritz.info() != Eigen::Success) throw std::runtime_error(who + ": Rayleigh–Ritz eigensolver failed");
-    X = Y.lazyProduct(ritz.eigenvectors());
-    MX = MY.lazyProduct(ritz.eigenvectors());
+    tallTimesSmall(Y, DenseMatrix<T>(ritz.eigenvectors()), X);
+    tallTimesSmall(MY, DenseMatrix<T>(ritz.eigenvectors()), MX);
   }
   std::vector<Vector<T>> out(k);
   for (size_t j = 0; j < k; j++) out[j] = X.col(j);

@@ -1,9 +1,17 @@
 // SuiteSparse behind numerical/linear_solvers.h (compiled when MESHQ_HAVE_SUITESPARSE is defined):
-//   Cholesky: CHOLMOD, LLᴴ, its default ordering (AMD, METIS tried too when AMD's fill is high) and
-//             its automatic supernodal/simplicial choice (supernodal for all but tiny or very sparse
-//             factors); the matrix's upper triangle is read in place, without a copy.
+//   Cholesky: CHOLMOD, LLᴴ, AMD ordering only, and its automatic supernodal/simplicial choice
+//             (supernodal for all but tiny or very sparse factors); the matrix's upper triangle is
+//             read in place, without a copy. CHOLMOD's default would also try METIS when AMD's fill
+//             is high, as it is on mesh Laplacians: METIS's factor is ~30 % smaller there, but the
+//             ordering costs about as much as the whole AMD factorisation, more than a factor + solve
+//             or a few dozen further solves win back (docs/BENCHMARKS.md, Sparse solvers).
 //   LU:       UMFPACK with its default strategy and iterative refinement (it keeps a copy of A).
 //   QR:       SPQR with its default ordering and rank tolerance; a wide A is factored as A^H.
+// Threads: Debian's CHOLMOD runs small OpenMP loops inside the supernodal factorisation with a
+// fixed team of 4 (its CHOLMOD_OMP_NUM_THREADS), whatever omp_set_num_threads says. When the
+// library runs on one thread (setNumThreads(1), OMP_NUM_THREADS=1) those loops run on the calling
+// thread alone: max-active-levels is a per-thread ICV, so other threads are not affected. The loops
+// write disjoint entries, so the factor is the same either way.
 // Each factorisation owns its cholmod_common, so distinct solvers never share state. SuiteSparse 5
 // has no single-precision kernels: float systems are converted to double and the solutions back.
 // Reference: T. A. Davis, "Direct Methods for Sparse Linear Systems" (SIAM 2006), and the user
@@ -16,6 +24,8 @@
 #include <SuiteSparseQR.hpp>
 #include <cholmod.h>
 #include <umfpack.h>
+
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -113,6 +123,21 @@ std::string cholmodStatusText(int status) {
   }
 }
 
+// Within its scope, OpenMP regions started by the calling thread run on that thread alone if the
+// library's thread count is one (see the note at the top).
+class SingleThreadScope {
+public:
+  SingleThreadScope() : levels(omp_get_max_active_levels()) {
+    if (omp_get_max_threads() == 1) omp_set_max_active_levels(0);
+  }
+  ~SingleThreadScope() { omp_set_max_active_levels(levels); }
+  SingleThreadScope(const SingleThreadScope&) = delete;
+  SingleThreadScope& operator=(const SingleThreadScope&) = delete;
+
+private:
+  int levels;
+};
+
 // ---- CHOLMOD
 
 template <typename T>
@@ -122,6 +147,9 @@ public:
     cholmod_start(&common);
     common.print = 0;    // errors are reported by exception, not printed
     common.final_ll = 1; // LLᴴ also when simplicial: a pivot ≤ 0 then fails (an LDLᴴ would accept it)
+    common.nmethods = 1; // AMD alone (see the note at the top)
+    common.method[0].ordering = CHOLMOD_AMD;
+    SingleThreadScope threads;
     WideMatrix<T> wide(A);
     cholmod_sparse view = cholmodView(*wide.ptr, 1);
     factor = cholmod_analyze(&view, &common);
@@ -146,6 +174,7 @@ public:
 
   void solve(T* x, const T* b, Eigen::Index nRhs) override {
     cholmod_dense B = cholmodDenseView(widen(b, n * nRhs, buffer), n, nRhs);
+    SingleThreadScope threads;
     if (!cholmod_solve2(CHOLMOD_A, factor, &B, nullptr, &X, nullptr, &Y, &E, &common)) {
       throwSolverError("PositiveDefiniteSolver", "CHOLMOD solve failed: " + cholmodStatusText(common.status), n, n);
     }
