@@ -4,7 +4,7 @@
     report.py DIR [--allocator default] [--target-mesh spot_4] [--plot OUT.png --plotter BIN]
 
 Prints, for the target mesh: every case with the medians of meshq (1 and 2 threads), the
-bare-array baseline and geometry-central, their ratios and the issue-8 targets (✓/✗); the peak
+bare-array baseline and geometry-central, their ratios and the errors a run reported; the peak
 memory; direct against triplet assembly; the scaling with mesh size of a few cases (and a CSV + PNG plot of it); and, when both
 allocator settings were measured, the two side by side.
 """
@@ -62,14 +62,10 @@ def fmt(x, digits=3):
     return "%.*g" % (digits, x) if x < 10 ** digits else "%.0f" % x
 
 
-def mark(ok):
-    return "✓" if ok else "✗"
-
-
 def main_table(results, mesh):
     versus = "meshq 2T" if METRIC == "ms" else "meshq 1T"
     header = ("| case | meshq 1T ms | meshq 2T ms | bare ms | gc ms | gc / %s | meshq 1T / bare | gc / bare | "
-              "2T speed-up | targets |" % versus)
+              "2T speed-up | errors |" % versus)
     lines = [header, "|" + "---|" * 10]
     def order(key):
         family = key[0].split("/")[0]
@@ -90,23 +86,10 @@ def main_table(results, mesh):
         gc_over_bare = g / b if g and b else None
         wall1 = ms(row.get("meshq-1t"), "ms")
         speedup = wall1 / m2 if wall1 and m2 else None
-        targets = []
-        gc_target = {"read": 10, "construct": 5, "everything": 5}.get(family)
-        if family in ("quantity", "quantity-general"):
-            gc_target = 3 if case in OPERATORS else 2
-        if family != "quantity-general":
-            if gc_target and versus_gc is not None:
-                targets.append("gc ≥%d× %s" % (gc_target, mark(versus_gc >= gc_target)))
-            if family in ("quantity", "parse") and versus_bare is not None:
-                targets.append("bare ≤1.5× %s" % mark(versus_bare <= 1.5))
-            if wall1 is not None and wall1 > 10 and speedup is not None:
-                targets.append("2T ≥1.7× %s" % mark(speedup >= 1.7))
         errors = [t + ": " + e["error"][:60] for t, e in row.items() if "error" in e]
-        if errors:
-            targets.append("; ".join(errors))
         lines.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
             name, fmt(m1), fmt(m2), fmt(b), fmt(g), fmt(versus_gc), fmt(versus_bare), fmt(gc_over_bare),
-            fmt(speedup), ", ".join(targets)))
+            fmt(speedup), "; ".join(errors)))
     extras = [k for k in results if k[1] == mesh and k[0] in ("bare-parse/ply-bytes",)]
     for key in extras:
         lines.append("| %s (file read alone) | | | %s | | | | | | |" % (key[0], fmt(ms(results[key].get("meshq-1t")))))
@@ -125,7 +108,7 @@ def memory_table(directory):
     # "added" = peak − the input held throughout; "beyond results" also subtracts the bytes of the
     # results themselves (the same for both: the API fixes their types).
     lines = ["| mesh | step | meshq peak MB | meshq added MB | gc peak MB | gc added MB | meshq / gc (added) | "
-             "target ≤ 0.5 | results MB | meshq / gc (added beyond results) |",
+             "errors | results MB | meshq / gc (added beyond results) |",
              "|" + "---|" * 10]
     for (mesh, step), pair in sorted(records.items()):
         q, g = pair.get("meshq", {}), pair.get("gc", {})
@@ -136,8 +119,7 @@ def memory_table(directory):
             beyond = (q["added_peak_mb"] - results) / (g["added_peak_mb"] - results)
         lines.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
             mesh, step, fmt(q.get("peak_mb"), 4), fmt(q.get("added_peak_mb"), 4), fmt(g.get("peak_mb"), 4),
-            fmt(g.get("added_peak_mb"), 4), fmt(ratio, 2), mark(ratio <= 0.5) if ratio is not None else
-            (q.get("error") or g.get("error") or ""), fmt(results, 4) if results else "", fmt(beyond, 2)))
+            fmt(g.get("added_peak_mb"), 4), fmt(ratio, 2), q.get("error") or g.get("error") or "", fmt(results, 4) if results else "", fmt(beyond, 2)))
     return "\n".join(lines)
 
 

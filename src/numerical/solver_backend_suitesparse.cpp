@@ -12,6 +12,12 @@
 // library runs on one thread (setNumThreads(1), OMP_NUM_THREADS=1) those loops run on the calling
 // thread alone: max-active-levels is a per-thread ICV, so other threads are not affected. The loops
 // write disjoint entries, so the factor is the same either way.
+// Memory: SuiteSparse allocates through the function pointers of SuiteSparse_config. While they are
+// still the C library's malloc, calloc and realloc, the first Cholesky factorisation replaces them with the
+// same functions followed by huge-page advice for large blocks (utilities/memory_advice.h): the
+// supernodal factor of a mesh Laplacian is hundreds of MB of fresh memory, and faulting it in
+// 4 KiB pages is about a third of the factorisation's time. A program that installed its own
+// functions keeps them.
 // Each factorisation owns its cholmod_common, so distinct solvers never share state. SuiteSparse 5
 // has no single-precision kernels: float systems are converted to double and the solutions back.
 // Reference: T. A. Davis, "Direct Methods for Sparse Linear Systems" (SIAM 2006), and the user
@@ -20,6 +26,8 @@
 #ifdef MESHQ_HAVE_SUITESPARSE
 
 #include "numerical/solver_backend.h"
+
+#include "geometrycentral/utilities/memory_advice.h"
 
 #include <SuiteSparseQR.hpp>
 #include <cholmod.h>
@@ -30,6 +38,8 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <cstdlib>
+#include <mutex>
 #include <sstream>
 #include <type_traits>
 #include <vector>
@@ -138,12 +148,35 @@ private:
   int levels;
 };
 
+// SuiteSparse's allocation functions with huge-page advice (see the note at the top).
+void* advised(void* block, size_t bytes) {
+  adviseHugePages(block, bytes);
+  return block;
+}
+void* advisedMalloc(size_t bytes) { return advised(std::malloc(bytes), bytes); }
+void* advisedCalloc(size_t count, size_t size) { return advised(std::calloc(count, size), count * size); }
+void* advisedRealloc(void* block, size_t bytes) { return advised(std::realloc(block, bytes), bytes); }
+
+void adviseSuiteSparseAllocations() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    SuiteSparse_config_struct& config = SuiteSparse_config;
+    if (config.malloc_func == &std::malloc && config.calloc_func == &std::calloc &&
+        config.realloc_func == &std::realloc) {
+      config.malloc_func = advisedMalloc;
+      config.calloc_func = advisedCalloc;
+      config.realloc_func = advisedRealloc;
+    }
+  });
+}
+
 // ---- CHOLMOD
 
 template <typename T>
 class CholmodCholesky final : public Factorization<T> {
 public:
   CholmodCholesky(const SparseMatrix<T>& A, const std::string& who) : n(A.rows()) {
+    adviseSuiteSparseAllocations();
     cholmod_start(&common);
     common.print = 0;    // errors are reported by exception, not printed
     common.final_ll = 1; // LLᴴ also when simplicial: a pivot ≤ 0 then fails (an LDLᴴ would accept it)
