@@ -18,6 +18,7 @@ from ._meshq import (  # noqa: F401  (re-exported)
     Mesh,
     VertexPositionGeometry,
     get_num_threads,
+    immediate_table,
     quantity_table,
     set_num_threads,
 )
@@ -33,6 +34,7 @@ __all__ = [
     "VertexPositionGeometry",
     "from_arrays",
     "get_num_threads",
+    "immediate_table",
     "quantity_names",
     "quantity_table",
     "read",
@@ -66,14 +68,31 @@ def read(path, manifold=False, type=None):
     return _meshq._read(_path_string(path, "path"), bool(manifold), _type_string(type, "type"))
 
 
-def write(geometry, path, type=None):
+def write(geometry, path, type=None, texture_coordinates=None):
     """Writes geometry's mesh with its vertex positions (type from the extension unless given).
 
     Vertices in index order, faces in order from f.halfedge(); see docs/IO.md for the formats.
+    texture_coordinates: optional (n_corners, 2) float array, one UV per corner in the mesh's corner
+    index order (the order of corner quantities), written as the file's texture coordinates (OBJ `vt`
+    with `f v/vt`), as C++'s writeSurfaceMesh(mesh, geometry, texCoords, ...) does.
     """
     if not isinstance(geometry, VertexPositionGeometry):
         raise TypeError(f"write: expected a VertexPositionGeometry, got {geometry.__class__.__name__}")
-    _meshq._write(geometry, _path_string(path, "path"), _type_string(type, "type"))
+    uvs = None
+    if texture_coordinates is not None:
+        uvs = _np.asarray(texture_coordinates)
+        if uvs.dtype == object or not (_np.issubdtype(uvs.dtype, _np.floating) or
+                                       _np.issubdtype(uvs.dtype, _np.integer)):
+            raise TypeError(f"texture_coordinates: expected a float array, got dtype {uvs.dtype}")
+        n_corners = geometry.mesh.n_corners
+        if uvs.shape != (n_corners, 2):
+            raise ValueError(f"texture_coordinates: expected shape ({n_corners}, 2), one UV per corner, "
+                             f"got {uvs.shape}")
+        uvs = _np.ascontiguousarray(uvs, dtype=_np.float64)
+        if not _np.all(_np.isfinite(uvs)):
+            row = int(_np.argwhere(~_np.isfinite(uvs))[0][0])
+            raise ValueError(f"texture_coordinates: corner {row} has a non-finite coordinate {uvs[row].tolist()}")
+    _meshq._write(geometry, _path_string(path, "path"), _type_string(type, "type"), uvs)
 
 
 def _integer_array(values, argument):

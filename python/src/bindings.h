@@ -14,6 +14,7 @@
 #include <memory>
 #include <set>
 #include <string>
+#include <vector>
 
 namespace meshq {
 namespace python {
@@ -26,6 +27,7 @@ namespace gcs = geometrycentral::surface;
 struct MeshHandle {
   std::shared_ptr<gcs::SurfaceMesh> mesh;
   bool manifold = false; // a ManifoldSurfaceMesh (implicit twins, boundary loops, exterior halfedges)
+  std::vector<size_t> cornerSlots; // the raw slot of the k-th corner, built on first use (immediate_bindings.cpp)
 };
 
 class BufferOwner;
@@ -97,6 +99,8 @@ std::shared_ptr<MeshHandle> buildMesh(py::array_t<int64_t, py::array::c_style | 
                                       py::array_t<int64_t, py::array::c_style | py::array::forcecast> indices,
                                       bool manifold);
 void bindGeometry(py::module_& m);
+// The immediate methods (edge_length(e), ...) of the geometry classes bindGeometry made.
+void bindImmediates(py::module_& m);
 
 // A VertexPositionGeometry on `mesh` with positions (nV, 3) in vertex index order.
 std::shared_ptr<GeometryHandle> makeVertexPositionGeometry(std::shared_ptr<MeshHandle> mesh,

@@ -7,9 +7,12 @@
 #include "geometrycentral/surface/meshio.h"
 #include "geometrycentral/utilities/parallel.h"
 
+#include <pybind11/stl.h>
+
 #include <atomic>
 #include <cerrno>
 #include <cstring>
+#include <optional>
 #include <stdexcept>
 #include <sys/stat.h>
 
@@ -85,6 +88,7 @@ PYBIND11_MODULE(_meshq, m) {
   registerExceptionTranslation();
   bindMesh(m);
   bindGeometry(m);
+  bindImmediates(m);
 
   m.def(
       "_read",
@@ -114,11 +118,27 @@ PYBIND11_MODULE(_meshq, m) {
   m.def("_build_mesh", &buildMesh, py::arg("offsets"), py::arg("indices"), py::arg("manifold"));
   m.def(
       "_write",
-      [](std::shared_ptr<GeometryHandle> geometry, const std::string& path, const std::string& type) {
+      [](std::shared_ptr<GeometryHandle> geometry, const std::string& path, const std::string& type,
+         std::optional<py::array_t<double, py::array::c_style | py::array::forcecast>> uvs) {
         if (geometry->embedded == nullptr) throw py::type_error("write: needs a VertexPositionGeometry");
+        gcs::SurfaceMesh& mesh = *geometry->mesh->mesh;
+        std::optional<gcs::CornerData<geometrycentral::Vector2>> corners;
+        if (uvs) { // (nCorners, 2), checked by the package: corner k of the mesh's index order
+          corners.emplace(mesh);
+          const double* uv = uvs->data();
+          size_t k = 0;
+          for (gcs::Corner c : mesh.corners()) {
+            (*corners)[c] = geometrycentral::Vector2{uv[2 * k], uv[2 * k + 1]};
+            k++;
+          }
+        }
         try {
           py::gil_scoped_release release;
-          gcs::writeSurfaceMesh(*geometry->mesh->mesh, *geometry->embedded, path, type);
+          if (corners) {
+            gcs::writeSurfaceMesh(mesh, *geometry->embedded, *corners, path, type);
+          } else {
+            gcs::writeSurfaceMesh(mesh, *geometry->embedded, path, type);
+          }
         } catch (const std::runtime_error& error) {
           const std::string message = error.what();
           bool cannotOpen = message.find("cannot open") != std::string::npos;
@@ -126,7 +146,7 @@ PYBIND11_MODULE(_meshq, m) {
           throw py::error_already_set();
         }
       },
-      py::arg("geometry"), py::arg("path"), py::arg("type"));
+      py::arg("geometry"), py::arg("path"), py::arg("type"), py::arg("uvs") = py::none());
   m.def("set_num_threads", &setPythonThreadCount, py::arg("n"),
         "Threads meshq's kernels use, from any Python thread: n >= 1, or 0 for the default (OMP_NUM_THREADS\n"
         "or one per hardware thread). Results are bitwise identical for any count.");

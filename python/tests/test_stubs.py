@@ -14,7 +14,7 @@ import generate_stubs  # noqa: E402
 
 def test_committed_stubs_are_current():
     committed = (PYTHON_DIR / "meshq" / "_meshq.pyi").read_text(encoding="utf-8")
-    assert committed == generate_stubs.stubs(meshq.quantity_table()), (
+    assert committed == generate_stubs.stubs(meshq.quantity_table(), meshq.immediate_table()), (
         "python/meshq/_meshq.pyi is stale: run PYTHONPATH=build/python /usr/bin/python3 "
         "python/tools/generate_stubs.py python/meshq/_meshq.pyi")
 
