@@ -4,7 +4,7 @@ set -euo pipefail
 packages=(cmake g++ make libeigen3-dev libsuitesparse-dev libgtest-dev libbenchmark-dev libcli11-dev libpng-dev
           nlohmann-json3-dev clang libclang-rt-14-dev libomp-dev python3
           pybind11-dev python3-dev python3-numpy python3-scipy python3-pytest python3-setuptools python3-pip
-          python3-venv python3-matplotlib)
+          python3-venv python3-matplotlib python3-distributed)
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 export DEBIAN_FRONTEND=noninteractive
