@@ -90,8 +90,9 @@ def discover(inputs, list_files=()):
     error row) its own name. A list file holds one input per line (blank lines and lines starting
     with '#' skipped), each relative to the list file's folder unless absolute, and each a file,
     folder or glob as above, except that a listed file under the list file's folder keeps its path
-    relative to that folder (a dataset's file list next to its tree gives the tree's layout). Sorted by relative path; an input found twice (same absolute path) is
-    kept once. ValueError when an input does not exist, or when two inputs would share an output.
+    relative to that folder (a dataset's file list next to its tree gives the tree's layout).
+    Sorted by relative path; an input found twice (same absolute path) is kept once. ValueError when
+    an input does not exist, or when two inputs would share an output.
     """
     found = {}
 
@@ -191,14 +192,16 @@ def eigenpairs(L, M, k):
     return np.ascontiguousarray(values), np.ascontiguousarray(vectors)
 
 
-def _boundary_loop_count(mesh):
+def _boundary_loop_count(mesh, manifold):
     """Boundary loops: the mesh's own count on a manifold mesh; on a general mesh that is manifold, the
     connected components of the graph of edges with one incident face (each boundary vertex of a
     manifold mesh has two boundary edges, so each component is one loop); -1 on a non-manifold mesh."""
     if mesh.is_manifold_mesh:
         return mesh.n_boundary_loops
-    if not mesh.is_manifold():
+    if not manifold:
         return -1
+    if not mesh.has_boundary():
+        return 0
     interior = mesh.halfedge_is_interior
     edge_faces = np.bincount(mesh.halfedge_edge[interior], minlength=mesh.n_edges)
     boundary = mesh.edges[edge_faces == 1]
@@ -219,10 +222,11 @@ def summary(mesh, geometry):
     positions = geometry.quantity("vertexPositions")
     low = positions.min(axis=0) if len(positions) else np.full(3, np.nan)
     high = positions.max(axis=0) if len(positions) else np.full(3, np.nan)
+    manifold = mesh.is_manifold_mesh or mesh.is_manifold()
     row = {
         "n_vertices": mesh.n_vertices, "n_edges": mesh.n_edges, "n_faces": mesh.n_faces,
-        "n_boundary_loops": _boundary_loop_count(mesh), "n_components": mesh.n_connected_components,
-        "euler_characteristic": mesh.euler_characteristic, "genus": mesh.genus, "is_manifold": mesh.is_manifold(),
+        "n_boundary_loops": _boundary_loop_count(mesh, manifold), "n_components": mesh.n_connected_components,
+        "euler_characteristic": mesh.euler_characteristic, "genus": mesh.genus, "is_manifold": manifold,
         "is_oriented": mesh.is_oriented(), "is_triangular": mesh.is_triangular(),
         "area": float(np.sum(geometry.quantity("faceAreas"))),
     }
@@ -255,8 +259,10 @@ def _write_npz(path, items, temp_tag):
     np.savez stamps each zip entry with the current time; here every entry has the zip format's
     earliest date (1980-01-01) and fixed attributes, so equal arrays in equal order give equal bytes.
     The zip goes to a temporary file beside path (named with temp_tag, so that a run can remove what
-    its dead workers left), is flushed to disk, then renamed over path (os.replace), so path is
-    either absent, the old file or the complete new one. Returns the sha256 of the bytes.
+    its dead workers left), then is renamed over path (os.replace), so after a process crash path is
+    either absent, the old file or the complete new one. There is no fsync: after a machine crash
+    the file may hold less than was written, which --resume detects from the returned sha256 of the
+    bytes (the manifest's output_sha256).
     """
     directory = os.path.dirname(path)
     os.makedirs(directory, exist_ok=True)
@@ -275,8 +281,6 @@ def _write_npz(path, items, temp_tag):
     try:
         with open(temp, "wb") as stream:
             stream.write(data)
-            stream.flush()
-            os.fsync(stream.fileno())
         os.replace(temp, path)
     except BaseException:
         if os.path.exists(temp):
@@ -442,7 +446,11 @@ def _process(task, row):
     row.update(summary_row)
     row.update(times)
     start = time.perf_counter()
-    row["output_sha256"] = _write_npz(output, items, task["run_id"])
+    try:
+        row["output_sha256"] = _write_npz(output, items, task["run_id"])
+    except OSError as error:
+        row["message"] = f"cannot write {output}: {error.strerror or error}"
+        return row
     row["time_write"] = time.perf_counter() - start
     row.update(status="ok", missing=";".join(missing), message="; ".join(messages))
     return row
@@ -550,8 +558,20 @@ def _local_cluster(workers, memory_limit):
     import dask
     from distributed import LocalCluster
 
-    # Every task on a worker that dies fails at once (KilledWorker); run() decides what to retry.
-    dask.config.set({"distributed.scheduler.allowed-failures": 0})
+    # Every task on a worker that dies fails at once (KilledWorker); run() decides what to retry. The
+    # workers' statistical profiler (a stack sample every 10 ms, taking the GIL) is off: it slows the
+    # Python-driven eigensolver loop and nobody reads its profiles here.
+    # Dask's nanny sets MALLOC_TRIM_THRESHOLD_=65536 in its workers by default, which turns off glibc's
+    # dynamic mmap threshold: every large array then comes from fresh pages, which doubles the time of
+    # reading a mesh and of the eigensolver. The workers get the same one-thread settings without it.
+    environ = dict(dask.config.get("distributed.nanny.pre-spawn-environ", {}))
+    environ.pop("MALLOC_TRIM_THRESHOLD_", None)
+    # The event loops' periodic checks (tick, system and memory monitors) run every 20-500 ms by
+    # default, for the dashboard; once per second is enough for a batch and costs less.
+    dask.config.set({"distributed.scheduler.allowed-failures": 0, "distributed.worker.profile.enabled": False,
+                     "distributed.nanny.pre-spawn-environ": environ, "distributed.admin.tick.interval": "1s",
+                     "distributed.admin.system-monitor.interval": "5s",
+                     "distributed.worker.memory.monitor-interval": "1s"})
     return LocalCluster(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1, processes=True,
                         memory_limit=memory_limit if memory_limit is not None else "auto", dashboard_address=None,
                         silence_logs=logging.ERROR)
@@ -605,7 +625,8 @@ def run(inputs, out, quantities=(), spectrum=0, manifold=False, list_files=(), s
     os.makedirs(run_dir)
     tasks = []
     for index, (path, relative) in enumerate(found):
-        tasks.append({"input": path, "relative_output": relative + ".npz", "output": os.path.join(out, relative + ".npz"),
+        tasks.append({"input": path, "relative_output": relative + ".npz",
+                      "output": os.path.join(out, relative + ".npz"),
                       "options": options, "options_hash": digest, "run_dir": run_dir, "run_id": run_id,
                       "timeout": timeout, "previous": previous.get(path), "index": index, "attempt": 0})
     rows = {}
@@ -718,7 +739,8 @@ def _parser():
     parser.add_argument("--workers", type=int, help="local worker processes (default: one per core)")
     parser.add_argument("--memory-limit", help="memory per local worker, e.g. 4GB (default: the machine's share)")
     parser.add_argument("--timeout", type=float, help="seconds per mesh before it is stopped and reported")
-    parser.add_argument("--retries", type=int, default=2, help="retries of a mesh whose local worker died (default 2)")
+    parser.add_argument("--retries", type=int, default=2,
+                        help="runs more of a mesh whose worker died running it (default 2)")
     parser.add_argument("--resume", action="store_true", help="skip inputs already done with the same hash and options")
     parser.add_argument("--no-progress", action="store_true", help="no progress line on stderr")
     return parser
@@ -743,6 +765,9 @@ def main(argv=None):
     counts = {}
     for row in rows:
         counts[row["status"]] = counts.get(row["status"], 0) + 1
+    if not rows:
+        print("meshq-batch: no inputs (no file with a mesh extension under the folders and globs given)",
+              file=sys.stderr)
     resumed = sum(1 for row in rows if row["resumed"] is True)
     print(f"meshq-batch: {len(rows)} inputs: " + ", ".join(f"{n} {s}" for s, n in sorted(counts.items()))
           + (f" ({resumed} resumed)" if args.resume else "") + f"; manifest: {os.path.join(args.out, 'manifest.csv')}",
@@ -751,4 +776,8 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    # python3 -m meshq.batch runs this file as __main__: call the imported module's main, so that the
+    # tasks sent to the workers name meshq.batch.process_mesh (importable there), not __main__'s copy.
+    from meshq.batch import main as _main
+
+    sys.exit(_main())

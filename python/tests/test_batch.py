@@ -193,6 +193,15 @@ def test_one_row_per_input_with_its_status_and_message(dataset, complete_run):
     assert table[[r["output"] for r in table].index("a/torus.obj.npz")]["genus"] == "1"
 
 
+def test_the_manifest_loads_with_pandas(dataset, complete_run):
+    pandas = pytest.importorskip("pandas", reason="skipped: pandas is absent (python3-pandas)")
+    out, _, _ = complete_run
+    table, lines = pandas.read_csv(out / "manifest.csv"), pandas.read_json(out / "manifest.jsonl", lines=True)
+    assert list(table.columns) == list(lines.columns) == batch.MANIFEST_COLUMNS
+    assert list(table["input"]) == list(lines["input"]) and len(table) == len(dataset[1]) + len(dataset[2])
+    assert table.set_index("output").loc["a/torus.obj.npz", "n_faces"] == 192
+
+
 def test_outputs_equal_the_single_mesh_results_bit_for_bit(dataset, complete_run):
     root, good, _ = dataset
     out, _, _ = complete_run
