@@ -96,7 +96,8 @@ def serial_loop(files, spectrum, out):
     meshq.set_num_threads(1)
     stages = dict.fromkeys(STAGES, 0.0)
     start, cpu = time.perf_counter(), cpu_seconds()
-    for path, _ in files:
+    spectra = []
+    for path, faces in files:
         t = time.process_time()
         mesh, geometry = meshq.read(path)
         stages["read"] += time.process_time() - t
@@ -115,10 +116,23 @@ def serial_loop(files, spectrum, out):
         arrays["eigenvalues"], arrays["eigenvectors"] = batch.eigenpairs(
             geometry.cotan_laplacian, geometry.vertex_lumped_mass_matrix, spectrum)
         stages["spectrum"] += time.process_time() - t
+        spectra.append((faces, time.process_time() - t))
         t = time.process_time()
         np.savez(out / (path.name + ".npz"), **arrays)
         stages["write"] += time.process_time() - t
-    return time.perf_counter() - start, cpu_seconds() - cpu, stages
+    return time.perf_counter() - start, cpu_seconds() - cpu, stages, spectra
+
+
+def spectrum_by_size(spectra):
+    """The spectrum's CPU seconds per million faces by mesh size: it grows faster than the face count
+    (the sparse LU factor of a surface Laplacian fills in about as n^1.5)."""
+    bins = {}
+    for low, high in [(0, 5000), (5000, 20000), (20000, 10**9)]:
+        chosen = [(f, t) for f, t in spectra if low <= f < high]
+        if chosen:
+            label = f"{low}-{high if high < 10**9 else 'more'} faces"
+            bins[label] = sum(t for _, t in chosen) / sum(f for f, _ in chosen) * 1e6
+    return bins
 
 
 def batch_pass(folder, spectrum, out, workers):
@@ -150,12 +164,13 @@ def main():
               f" per mesh), spectrum k = {args.spectrum}", flush=True)
         serial_out = work / "serial"
         serial_out.mkdir()
-        serial, serial_cpu, stages = serial_loop(files, args.spectrum, serial_out)
+        serial, serial_cpu, stages, spectra = serial_loop(files, args.spectrum, serial_out)
         print(f"serial loop: {serial:.1f} s ({serial_cpu:.1f} s CPU)", flush=True)
         if args.serial_only:
             print(json.dumps({"meshes": len(files), "faces": faces, "spectrum": args.spectrum,
                               "serial_cpu_seconds": serial_cpu, "seconds_per_million_faces": {
-                                  stage: seconds / faces * 1e6 for stage, seconds in stages.items()}}, indent=2))
+                                  stage: seconds / faces * 1e6 for stage, seconds in stages.items()},
+                              "spectrum_seconds_per_million_faces_by_size": spectrum_by_size(spectra)}, indent=2))
             return
         passes, cpu, fixed, fixed_cpu = {}, {}, {}, {}
         (work / "empty").mkdir()
@@ -180,6 +195,7 @@ def main():
             "cpu_overhead_after_start": {w: (c - fixed_cpu[w]) / serial_cpu - 1 for w, c in cpu.items()},
             "load_average_1min_at_end": os.getloadavg()[0],
             "seconds_per_million_faces": per_million,
+            "spectrum_seconds_per_million_faces_by_size": spectrum_by_size(spectra),
             "batch_step_seconds_per_million_faces": {
                 column: sum(row[column] for row in rows) / faces * 1e6 for column in batch._TIME_COLUMNS},
         }

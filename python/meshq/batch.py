@@ -554,9 +554,9 @@ def _duration(seconds):
 
 # ---- The batch ------------------------------------------------------------------------------------------------------
 
-def _local_cluster(workers, memory_limit):
+def _local_cluster_config():
+    """The Dask settings of the local cluster, in force while run() runs it (dask.config.set)."""
     import dask
-    from distributed import LocalCluster
 
     # Every task on a worker that dies fails at once (KilledWorker); run() decides what to retry. The
     # workers' statistical profiler (a stack sample every 10 ms, taking the GIL) is off: it slows the
@@ -564,14 +564,18 @@ def _local_cluster(workers, memory_limit):
     # Dask's nanny sets MALLOC_TRIM_THRESHOLD_=65536 in its workers by default, which turns off glibc's
     # dynamic mmap threshold: every large array then comes from fresh pages, which doubles the time of
     # reading a mesh and of the eigensolver. The workers get the same one-thread settings without it.
-    environ = dict(dask.config.get("distributed.nanny.pre-spawn-environ", {}))
-    environ.pop("MALLOC_TRIM_THRESHOLD_", None)
     # The event loops' periodic checks (tick, system and memory monitors) run every 20-500 ms by
     # default, for the dashboard; once per second is enough for a batch and costs less.
-    dask.config.set({"distributed.scheduler.allowed-failures": 0, "distributed.worker.profile.enabled": False,
-                     "distributed.nanny.pre-spawn-environ": environ, "distributed.admin.tick.interval": "1s",
-                     "distributed.admin.system-monitor.interval": "5s",
-                     "distributed.worker.memory.monitor-interval": "1s"})
+    environ = dict(dask.config.get("distributed.nanny.pre-spawn-environ", {}))
+    environ.pop("MALLOC_TRIM_THRESHOLD_", None)
+    return {"distributed.scheduler.allowed-failures": 0, "distributed.worker.profile.enabled": False,
+            "distributed.nanny.pre-spawn-environ": environ, "distributed.admin.tick.interval": "1s",
+            "distributed.admin.system-monitor.interval": "5s", "distributed.worker.memory.monitor-interval": "1s"}
+
+
+def _local_cluster(workers, memory_limit):
+    from distributed import LocalCluster
+
     return LocalCluster(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1, processes=True,
                         memory_limit=memory_limit if memory_limit is not None else "auto", dashboard_address=None,
                         silence_logs=logging.ERROR)
@@ -599,6 +603,7 @@ def run(inputs, out, quantities=(), spectrum=0, manifold=False, list_files=(), s
     progress: the progress line on stderr. Raises ValueError for bad arguments (unknown quantity,
     missing input) before any work.
     """
+    import dask
     from distributed import Client, as_completed
     from distributed.scheduler import KilledWorker
 
@@ -633,58 +638,59 @@ def run(inputs, out, quantities=(), spectrum=0, manifold=False, list_files=(), s
     bar = _Progress(len(tasks)) if progress else None
     cluster = None
     journal = open(journal_path, "a" if resume else "w")
-    try:
-        if scheduler is None:
-            cluster = _local_cluster(workers, memory_limit)
-            client = Client(cluster)
-        else:
-            client = Client(scheduler)
-        with client:
-            window = 2 * max(1, sum(client.nthreads().values()))  # tasks in flight: two per worker thread
-            pending = list(reversed(tasks))
-            by_key = {}
-            completed = as_completed()
+    with dask.config.set(_local_cluster_config() if scheduler is None else {}):  # for this run only
+        try:
+            if scheduler is None:
+                cluster = _local_cluster(workers, memory_limit)
+                client = Client(cluster)
+            else:
+                client = Client(scheduler)
+            with client:
+                window = 2 * max(1, sum(client.nthreads().values()))  # tasks in flight: two per worker thread
+                pending = list(reversed(tasks))
+                by_key = {}
+                completed = as_completed()
 
-            def submit(task):
-                key = f"meshq-batch-{run_id}-{task['index']}-{task['attempt']}"
-                future = client.submit(process_mesh, task, key=key, pure=False)
-                by_key[future.key] = task
-                completed.add(future)
+                def submit(task):
+                    key = f"meshq-batch-{run_id}-{task['index']}-{task['attempt']}"
+                    future = client.submit(process_mesh, task, key=key, pure=False)
+                    by_key[future.key] = task
+                    completed.add(future)
 
-            for _ in range(min(window, len(pending))):
-                submit(pending.pop())
-            for future in completed:
-                task = by_key.pop(future.key)
-                try:
-                    row = future.result()
-                except KilledWorker:
-                    row = None
-                    deaths = _deaths(task)
-                    if _timed_out(task):
-                        row = _lost_row(task, "timeout", f"stopped after {task['timeout']:g} s (--timeout)")
-                    elif deaths > retries:
-                        row = _lost_row(task, "crashed", f"the worker process died {deaths} times while processing "
-                                                         "this mesh (a crash or an out-of-memory kill)")
-                    else:  # retried: its worker died while it ran (deaths <= retries) or before it started
-                        task = dict(task, attempt=task["attempt"] + 1)
-                        submit(task)
-                except Exception as error:  # a failure outside process_mesh's handling: the input keeps its row
-                    row = _lost_row(task, "error", f"internal error: {type(error).__name__}: {error}")
-                future.release()
-                if row is None:
-                    continue
-                rows[task["input"]] = row
-                journal.write(json.dumps(row) + "\n")
-                journal.flush()
-                if bar:
-                    bar.update(row["status"])
-                if pending:
+                for _ in range(min(window, len(pending))):
                     submit(pending.pop())
-    finally:
-        journal.close()
-        if cluster is not None:
-            cluster.close()
-        _remove_temporaries(out, run_id)
+                for future in completed:
+                    task = by_key.pop(future.key)
+                    try:
+                        row = future.result()
+                    except KilledWorker:
+                        row = None
+                        deaths = _deaths(task)
+                        if _timed_out(task):
+                            row = _lost_row(task, "timeout", f"stopped after {task['timeout']:g} s (--timeout)")
+                        elif deaths > retries:
+                            row = _lost_row(task, "crashed", f"the worker process died {deaths} times while processing "
+                                                             "this mesh (a crash or an out-of-memory kill)")
+                        else:  # retried: its worker died while it ran (deaths <= retries) or before it started
+                            task = dict(task, attempt=task["attempt"] + 1)
+                            submit(task)
+                    except Exception as error:  # a failure outside process_mesh's handling: the input keeps its row
+                        row = _lost_row(task, "error", f"internal error: {type(error).__name__}: {error}")
+                    future.release()
+                    if row is None:
+                        continue
+                    rows[task["input"]] = row
+                    journal.write(json.dumps(row) + "\n")
+                    journal.flush()
+                    if bar:
+                        bar.update(row["status"])
+                    if pending:
+                        submit(pending.pop())
+        finally:
+            journal.close()
+            if cluster is not None:
+                cluster.close()
+            _remove_temporaries(out, run_id)
     ordered = [rows[task["input"]] for task in tasks]
     _write_manifest(out, ordered)
     os.unlink(journal_path)

@@ -212,13 +212,19 @@ def test_outputs_equal_the_single_mesh_results_bit_for_bit(dataset, complete_run
         check_output_matches_single_mesh(out / (relative + ".npz"), root / relative, True, missing)
 
 
-def test_general_meshes_and_the_python_function(dataset, tmp_path):
-    """Without --manifold the fin is a general mesh; run() as a function, one worker, a list file and a glob."""
+def test_general_meshes_and_the_python_function_on_an_existing_cluster(dataset, tmp_path):
+    """Without --manifold the fin is a general mesh; run() as a function sending the work to an existing
+    Dask scheduler (a separate one-worker cluster), with a list file and a glob."""
+    from distributed import LocalCluster
+
     root, _, _ = dataset
     listing = tmp_path / "inputs.txt"
     listing.write_text(f"# one input per line\n{root / 'fin.obj'}\n\n")
-    rows = batch.run([str(root / "a" / "*.obj")], tmp_path / "out", quantities=["vertexGaussianCurvatures"],
-                     list_files=[listing], workers=1, progress=False)
+    with LocalCluster(n_workers=1, threads_per_worker=1, processes=True, dashboard_address=None) as cluster:
+        rows = batch.run([str(root / "a" / "*.obj")], tmp_path / "out", quantities=["vertexGaussianCurvatures"],
+                         list_files=[listing], scheduler=cluster.scheduler_address, progress=False)
+        assert {row["worker"] for row in rows} == {f"{os.uname().nodename}:{w.process.pid}"
+                                                   for w in cluster.workers.values()}
     assert [row["output"] for row in rows] == ["fin.obj.npz", "grid.obj.npz", "torus.obj.npz"]
     assert all(row["status"] == "ok" for row in rows), rows
     fin = rows[0]
@@ -241,8 +247,12 @@ def test_resume_after_a_complete_run_does_nothing(dataset, complete_run):
     # The FIFO would block its reader until the timeout again: a list file beside the tree names the rest.
     listing = root / "list.txt"
     listing.write_text("".join(r + "\n" for r in good + list(broken) if r != "broken/hang.obj"))
+    import dask
+
+    allowed = dask.config.get("distributed.scheduler.allowed-failures")
     rows = batch.run([], out, list_files=[listing], quantities=QUANTITIES, spectrum=K, manifold=True, workers=2,
                      resume=True, progress=False)
+    assert dask.config.get("distributed.scheduler.allowed-failures") == allowed  # the local settings do not leak
     assert len(rows) == len(old) - 1
     after = {p: (p.stat().st_ino, p.stat().st_mtime_ns) for p in out.rglob("*.npz")}
     assert after == before, "a resumed complete run rewrote an output"
