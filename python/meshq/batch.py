@@ -164,9 +164,12 @@ def eigenpairs(L, M, k):
     matrix). With n <= 2k + 1 vertices a dense generalized solve (scipy.linalg.eigh) gives all n
     pairs when n <= k and the first k otherwise; larger meshes use ARPACK's shift-invert mode
     (scipy.sparse.linalg.eigsh, sigma = −1e-8 · tr(L)/tr(M), just below the spectrum so that L − σM
-    is positive definite, eigenvalues nearest σ first) from the start vector of ones, which makes
-    the result a function of (L, M, k) alone. Eigenvalues ascend; each eigenvector is M-normalized
-    and its sign fixed so that its entry of largest magnitude (first such) is positive.
+    is positive definite, eigenvalues nearest σ first) from a fixed start vector, uniform on
+    [0.5, 1.5] from numpy.random.default_rng(0), which makes the result a function of (L, M, k)
+    alone. (Not the vector of ones: constants span the kernel of L, an invariant subspace, from
+    which ARPACK would restart with its own generator, whose state depends on earlier calls.)
+    Eigenvalues ascend; each eigenvector is M-normalized and its sign fixed so that its entry of
+    largest magnitude (first such) is positive.
     Errors: RuntimeError naming the failure (e.g. ARPACK not converging).
     """
     import scipy.linalg
@@ -179,7 +182,8 @@ def eigenpairs(L, M, k):
     else:
         sigma = -1e-8 * float(L.diagonal().sum()) / float(M.diagonal().sum())
         try:
-            values, vectors = scipy.sparse.linalg.eigsh(L, k=k, M=M, sigma=sigma, which="LM", v0=np.ones(n))
+            start = np.random.default_rng(0).uniform(0.5, 1.5, n)
+            values, vectors = scipy.sparse.linalg.eigsh(L, k=k, M=M, sigma=sigma, which="LM", v0=start)
         except scipy.sparse.linalg.ArpackNoConvergence as error:
             raise RuntimeError(f"the eigensolver (ARPACK shift-invert) did not converge: {error}") from None
         order = np.argsort(values, kind="stable")
