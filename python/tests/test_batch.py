@@ -304,7 +304,7 @@ def test_a_worker_killed_by_pid_is_replaced_and_its_mesh_retried(slow_dataset, t
     for name, row in rows.items():
         if name != "crash.obj":
             assert row["status"] == "ok", row
-            assert row["worker"].split(":")[1] != str(pid)
+    assert rows["held.obj"]["worker"].split(":")[1] != str(pid)  # written by the retry, in another process
     assert len([p for p in os.listdir(pid_dir) if p.endswith(".held.obj")]) == 2  # the killed attempt and the retry
     assert len([p for p in os.listdir(pid_dir) if p.endswith(".crash.obj")]) == 2  # first try and one retry
     assert not list(out.rglob("*.tmp")) and not (out / "crash.obj.npz").exists()
