@@ -618,6 +618,11 @@ def run(inputs, out, quantities=(), spectrum=0, manifold=False, list_files=(), s
         raise ValueError(f"timeout: expected a positive number of seconds, got {timeout}")
     if retries < 0:
         raise ValueError(f"retries: expected a count >= 0, got {retries}")
+    if scheduler is not None and (workers is not None or memory_limit is not None):
+        raise ValueError("workers and memory_limit set up the local cluster; with a scheduler, give them to "
+                         "`dask worker` (--nworkers, --memory-limit)")
+    if workers is not None and workers < 1:
+        raise ValueError(f"workers: expected at least 1, got {workers}")
     options = {"quantities": names, "spectrum": int(spectrum), "manifold": bool(manifold)}
     digest = options_hash(options)
     out = os.path.abspath(os.fspath(out))

@@ -237,6 +237,8 @@ def test_general_meshes_and_the_python_function_on_an_existing_cluster(dataset, 
         batch.run([root], tmp_path / "bad", quantities=["vertexGaussCurvatures"], progress=False)
     with pytest.raises(ValueError, match="no such file or folder"):
         batch.run([root / "absent.obj"], tmp_path / "bad", progress=False)
+    with pytest.raises(ValueError, match="workers and memory_limit set up the local cluster"):
+        batch.run([root], tmp_path / "bad", scheduler="tcp://localhost:1", workers=2, progress=False)
 
 
 def test_resume_after_a_complete_run_does_nothing(dataset, complete_run):
