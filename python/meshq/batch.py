@@ -522,10 +522,13 @@ def _write_manifest(out, rows):
 # ---- Progress -------------------------------------------------------------------------------------------------------
 
 class _Progress:
-    """A text progress line on a stream: done / failed / remaining, rate and time left. Redrawn in place
-    (carriage return) on a terminal, at most once per 0.2 s; elsewhere one line per `every` seconds."""
+    """A text progress line on a stream (default: sys.stderr): done / failed (a status other than ok) /
+    remaining, the time so far and an estimate of the time left (the mean time per mesh so far times
+    the meshes left). Redrawn in place (carriage return) on a terminal, at most once per 0.2 s;
+    elsewhere one line per `every` seconds, and a last one when all are done."""
 
-    def __init__(self, total, stream=sys.stderr, every=10.0):
+    def __init__(self, total, stream=None, every=10.0):
+        stream = sys.stderr if stream is None else stream
         self.total, self.stream, self.done, self.failed = total, stream, 0, 0
         self.start = self.last = time.monotonic()
         self.tty = hasattr(stream, "isatty") and stream.isatty()
