@@ -9,14 +9,24 @@
 2. "Require everything": the time of the first access to every quantity (C++ computes plus the
    Python layer) against a second pass over the same attributes, which is the Python layer alone
    (the caches are warm: a lookup and a new NumPy view / csc_matrix per attribute).
+3. With --memory-probe BUILD/bench/meshq_bench_memory: the memory every quantity adds, from Python
+   against C++, each in a fresh process. Python: peak RSS after requiring every attribute minus the
+   RSS once meshq.read has returned. C++ (bench/memory_probe.cpp): the peak added by the
+   everything-general step minus that of construct-general (the mesh alone), i.e. the geometry and
+   its quantities; the C++ side also holds one extra copy of the positions (VertexData, 24 bytes a
+   vertex), which this difference does not remove.
 
 Usage: PYTHONPATH=build/python /usr/bin/python3 bench/python_numpy_baseline.py [MESH] [--repeat N]
+       [--memory-probe PROBE]
 MESH defaults to ../shared/meshes/spot.obj; the targets are stated for spot x 4
 (bench/generate_meshes.sh writes build-bench/tmp/bench-meshes/spot_4.obj). Triangle meshes only.
 """
 
 import argparse
+import json
+import os
 import pathlib
+import subprocess
 import sys
 import time
 
@@ -160,11 +170,43 @@ def everything_overhead(path):
     return first, second, len(rows)
 
 
+PYTHON_MEMORY = """
+import json, resource, sys
+import meshq
+
+def resident_mb():
+    with open("/proc/self/status") as status:
+        for line in status:
+            if line.startswith("VmRSS:"):
+                return int(line.split()[1]) / 1024
+
+mesh, geometry = meshq.read(sys.argv[1])
+after_read = resident_mb()
+rows = [r for r in meshq.quantity_table() if not (r["triangles_only"] and not mesh.is_triangular())]
+for row in rows:
+    getattr(geometry, row["attribute"])
+peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+print(json.dumps({"after_read_mb": after_read, "peak_mb": peak, "added_peak_mb": peak - after_read}))
+"""
+
+
+def memory_comparison(path, probe):
+    """(Python added MB, C++ added MB, C++ results MB) for every quantity, each in a fresh process."""
+    def run(command):
+        out = subprocess.run(command, check=True, capture_output=True, text=True, env=os.environ).stdout
+        return json.loads(out.strip().splitlines()[-1])
+    python = run([sys.executable, "-c", PYTHON_MEMORY, path])
+    everything = run([probe, "everything-general", path])
+    construct = run([probe, "construct-general", path])
+    return python["added_peak_mb"], everything["added_peak_mb"] - construct["added_peak_mb"], everything["results_mb"]
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     default = pathlib.Path(__file__).resolve().parents[2] / "shared" / "meshes" / "spot.obj"
     parser.add_argument("mesh", nargs="?", default=str(default))
     parser.add_argument("--repeat", type=int, default=3)
+    parser.add_argument("--memory-probe", help="the meshq_bench_memory binary of a benchmark build")
     args = parser.parse_args(argv)
     print(f"mesh {args.mesh}")
     print(f"{'case':<18} {'NumPy [ms]':>11} {'meshq [ms]':>11} {'speed-up':>9} {'max rel. diff':>14}")
@@ -176,6 +218,10 @@ def main(argv=None):
     print(f"require everything ({count} quantities, default threads): first access {1e3 * first:.1f} ms, "
           f"Python layer alone (second pass) {1e3 * second:.2f} ms = {100 * second / first:.2f} % "
           f"({1e6 * second / count:.1f} us per cached access)")
+    if args.memory_probe:
+        python_mb, cpp_mb, results_mb = memory_comparison(args.mesh, args.memory_probe)
+        print(f"memory every quantity adds: Python {python_mb:.0f} MB, C++ {cpp_mb:.0f} MB "
+              f"(Python / C++ = {python_mb / cpp_mb:.3f}); the results themselves {results_mb:.0f} MB")
     return results
 
 
