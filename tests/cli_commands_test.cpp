@@ -309,6 +309,8 @@ TEST_F(CliInfo, RealMeshesMatchTheirReferenceCounts) {
 const std::map<std::string, std::pair<std::string, std::string>>& specQuantities() {
   static const std::map<std::string, std::pair<std::string, std::string>> table = {
       {"vertexIndices", {"vertex", "index"}},
+      {"tuftedLaplacian", {"matrix", "real sparse"}},
+      {"tuftedLumpedMassMatrix", {"matrix", "real sparse"}},
       {"interiorVertexIndices", {"vertex", "index"}},
       {"halfedgeIndices", {"halfedge", "index"}},
       {"cornerIndices", {"corner", "index"}},

@@ -5,6 +5,7 @@
 #include "cli_test_helpers.h"
 
 #include "geometrycentral/surface/meshio.h"
+#include "geometrycentral/surface/tufted_laplacian.h"
 
 #include <nlohmann/json.hpp>
 
@@ -459,6 +460,28 @@ TEST_F(CliExport, MatrixMarketHoldsRealAndComplexOperatorsExactly) {
       expectSameMatrix(mm, l.geometry->crouzeixRaviartConnectionLaplacian);
     }
   }
+}
+
+// The robust operators: buildTuftedLaplacian's matrices bit for bit, with the mollification factor
+// of --mollify-factor (default 1e-5), on a non-manifold mesh.
+TEST_F(CliExport, TuftedOperatorsTakeTheMollifyFactor) {
+  std::string mesh = write("fan.obj", meshq_test::nonManifoldFan(5));
+  Loaded l = load(mesh, false);
+  for (double factor : {1e-5, 1e-2, 0.}) {
+    std::vector<std::string> laplacian = computeArgs(mesh, "tuftedLaplacian", dir.path("L.mtx"), false);
+    std::vector<std::string> mass = computeArgs(mesh, "tuftedLumpedMassMatrix", dir.path("M.mtx"), false);
+    if (factor != 1e-5) {
+      for (auto* args : {&laplacian, &mass}) args->insert(args->end(), {"--mollify-factor", std::to_string(factor)});
+    }
+    ASSERT_TRUE(succeeded(runCli(laplacian)));
+    ASSERT_TRUE(succeeded(runCli(mass)));
+    auto [L, M] = geometrycentral::surface::buildTuftedLaplacian(*l.mesh, *l.geometry, factor);
+    expectSameMatrix(parseMatrixMarket(readFile(dir.path("L.mtx"))), L);
+    expectSameMatrix(parseMatrixMarket(readFile(dir.path("M.mtx"))), M);
+  }
+  CliResult bad = runCli({"compute", mesh, "-q", "tuftedLaplacian", "-o", dir.path("bad.mtx"), "--mollify-factor", "-1"});
+  EXPECT_NE(bad.exitCode, 0);
+  EXPECT_NE(bad.err.find("--mollify-factor"), std::string::npos) << bad.err;
 }
 
 } // namespace

@@ -24,9 +24,10 @@ TEST(CliList, MarkdownIsTheCommittedQuantityReference) {
   // Every quantity appears once as a table row, with its face-degree column.
   size_t rows = 0;
   for (size_t at = r.out.find("\n| `"); at != std::string::npos; at = r.out.find("\n| `", at + 1)) rows++;
-  EXPECT_EQ(rows, 67u);
+  EXPECT_EQ(rows, 69u); // the 67 rows of meshq/quantity_list.h and the two robust operators
   EXPECT_NE(r.out.find("| `cotanLaplacian` | matrix | real sparse | triangles |"), std::string::npos);
   EXPECT_NE(r.out.find("| `polygonLaplacian` | matrix | real sparse | any |"), std::string::npos);
+  EXPECT_NE(r.out.find("| `tuftedLaplacian` | matrix | real sparse | any |"), std::string::npos);
 }
 
 } // namespace

@@ -29,6 +29,7 @@ struct ComputeOptions {
   std::string outputPath;
   bool plyAscii = false;
   bool quiet = false;
+  double mollifyFactor = 1e-5; // tuftedLaplacian / tuftedLumpedMassMatrix
 };
 // `meshq compute MESH --quantity A,B --output FILE`.
 int runCompute(const ComputeOptions& options);

@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <iostream>
 
 namespace meshq {
@@ -25,6 +26,10 @@ int runCompute(const ComputeOptions& options) {
     if (std::find(quantities.begin(), quantities.end(), q) == quantities.end()) quantities.push_back(q);
   }
   if (quantities.empty()) throw UsageError("--quantity names no quantity");
+  if (!std::isfinite(options.mollifyFactor) || options.mollifyFactor < 0.) {
+    throw UsageError("--mollify-factor " + std::to_string(options.mollifyFactor) + " must be finite and non-negative");
+  }
+  quantityParameters().mollifyFactor = options.mollifyFactor;
   AtomicOutputFile::checkTarget(options.outputPath);
   const OutputFormat& format = outputFormatFor(options.outputPath);
   format.check(quantities);

@@ -109,6 +109,9 @@ int runCommandLine(int argc, char** argv) {
   computeCommand->add_option("-o,--output", compute.outputPath, "output file (.ply, .csv, .npy, .json, .mtx)")
       ->required();
   computeCommand->add_flag("--ascii", compute.plyAscii, "write .ply as ascii instead of binary little-endian");
+  computeCommand->add_option("--mollify-factor", compute.mollifyFactor,
+                             "tuftedLaplacian, tuftedLumpedMassMatrix: intrinsic mollification, relative to the mean "
+                             "edge length (default 1e-5; 0: none)");
 
   RenderOptions render;
   std::string size = "800x600", edges = "auto";

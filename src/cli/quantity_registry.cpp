@@ -3,6 +3,7 @@
 #include "cli_errors.h"
 #include "name_suggestion.h"
 
+#include "geometrycentral/surface/tufted_laplacian.h"
 #include "geometrycentral/utilities/utilities.h"
 
 #include <algorithm>
@@ -137,6 +138,49 @@ const char* const kGroupTitles[] = {
   {Group::Group_, entry(#name, kGroupTitles[int(Group::Group_)], MESHQ_TRIANGLES_ONLY_##Domain, definition,     \
                         MESHQ_REQUIRE_##Kind(Name), &Geometry::name)},
 
+// ---- The robust operators: L and M come from one buildTuftedLaplacian call, so the pair is kept
+// for the other matrix (same geometry and factor) until that one is asked for too.
+struct TuftedPair {
+  const Geometry* geometry = nullptr;
+  uint64_t tick = 0;
+  double factor = 0.;
+  bool haveL = false, haveM = false;
+  Eigen::SparseMatrix<double> L, M;
+};
+
+QuantityValues tuftedMatrix(Geometry& geometry, bool wantL) {
+  static TuftedPair cache;
+  const double factor = quantityParameters().mollifyFactor;
+  const bool same = cache.geometry == &geometry && cache.tick == geometry.mesh.modificationTick() &&
+                    cache.factor == factor && (wantL ? cache.haveL : cache.haveM);
+  if (!same) {
+    std::tie(cache.L, cache.M) = buildTuftedLaplacian(geometry.mesh, geometry, factor);
+    cache.geometry = &geometry;
+    cache.tick = geometry.mesh.modificationTick();
+    cache.factor = factor;
+    cache.haveL = cache.haveM = true;
+  }
+  QuantityValues out;
+  out.realMatrix = std::move(wantL ? cache.L : cache.M);
+  (wantL ? cache.haveL : cache.haveM) = false;
+  if (!cache.haveL && !cache.haveM) cache = TuftedPair();
+  return out;
+}
+
+std::vector<QuantityInfo> robustOperatorEntries() {
+  const char* group = "Robust operators";
+  return {
+      QuantityInfo{"tuftedLaplacian", group, ElementKind::Matrix, ValueType::RealMatrix, false,
+                   "Sharp & Crane's tufted Laplacian: ½ × the cotan Laplacian of the intrinsic Delaunay tufted cover "
+                   "(mollified by --mollify-factor × mean ℓ); PSD, L_ij ≤ 0, any mesh",
+                   [](Geometry& geometry) { return tuftedMatrix(geometry, true); }},
+      QuantityInfo{"tuftedLumpedMassMatrix", group, ElementKind::Matrix, ValueType::RealMatrix, false,
+                   "½ × the lumped mass (A_f/3 per corner) of the intrinsic Delaunay tufted cover; diagonal, "
+                   "positive, Σ M_ii = total area",
+                   [](Geometry& geometry) { return tuftedMatrix(geometry, false); }},
+  };
+}
+
 // Every row of meshq/quantity_list.h, ordered by the sections of the quantity reference (within a
 // section, in the list's order).
 std::vector<QuantityInfo> buildRegistry() {
@@ -144,6 +188,7 @@ std::vector<QuantityInfo> buildRegistry() {
   std::stable_sort(rows.begin(), rows.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   std::vector<QuantityInfo> registry;
   for (auto& row : rows) registry.push_back(std::move(row.second));
+  for (QuantityInfo& robust : robustOperatorEntries()) registry.push_back(std::move(robust));
   return registry;
 }
 
@@ -154,6 +199,11 @@ std::vector<QuantityInfo> buildRegistry() {
 #undef MESHQ_REGISTRY_ENTRY
 
 } // namespace
+
+QuantityParameters& quantityParameters() {
+  static QuantityParameters parameters;
+  return parameters;
+}
 
 const std::vector<QuantityInfo>& quantityRegistry() {
   static const std::vector<QuantityInfo> registry = buildRegistry();

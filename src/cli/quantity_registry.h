@@ -26,8 +26,17 @@ struct QuantityInfo {
   std::function<QuantityValues(geometrycentral::surface::VertexPositionGeometry&)> evaluate;
 };
 
-// Every quantity, in the order of the quantity reference (MESHQ_QUANTITY_GROUPS).
+// Every quantity, in the order of the quantity reference (MESHQ_QUANTITY_GROUPS), followed by the
+// robust operators (section "Robust operators"): tuftedLaplacian and tuftedLumpedMassMatrix, the
+// two matrices of buildTuftedLaplacian (geometrycentral/surface/tufted_laplacian.h), which are free
+// functions with a parameter rather than geometry members.
 const std::vector<QuantityInfo>& quantityRegistry();
+
+// Parameters of the quantities that take one; `meshq compute` sets them from its options.
+struct QuantityParameters {
+  double mollifyFactor = 1e-5; // --mollify-factor: buildTuftedLaplacian's relativeMollificationFactor
+};
+QuantityParameters& quantityParameters();
 
 // The quantity called `name`; throws UsageError naming it (and the closest known name) if none is.
 const QuantityInfo& findQuantity(const std::string& name);

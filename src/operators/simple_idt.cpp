@@ -8,6 +8,8 @@
 
 #include "operators/intrinsic_length_checks.h"
 #include "operators/kernels/intrinsic_delaunay_flips.h"
+#include "utilities/fresh_buffer.h"
+#include "utilities/parallel_for.h"
 
 #include <cmath>
 #include <deque>
@@ -70,7 +72,7 @@ size_t flipWithHandles(SurfaceMesh& mesh, EdgeData<double>& lengths, DelaunayTes
   return nFlips;
 }
 
-uint32_t narrow(size_t i) { return i == INVALID_IND ? ExplicitTwinTopology::kNone : static_cast<uint32_t>(i); }
+uint32_t narrow(size_t i) { return i == INVALID_IND ? ImplicitTwinTopology::kNone : static_cast<uint32_t>(i); }
 
 } // namespace
 
@@ -80,39 +82,51 @@ size_t flipToDelaunay(SurfaceMesh& mesh, EdgeData<double>& edgeLengths, FlipType
   checkEdgeLengths(call, mesh, edgeLengths);
   const DelaunayTest test = delaunayTestOf(flipType);
   const size_t nHalfedges = mesh.halfedgeIndexSize(), nEdges = mesh.edgeIndexSize();
-  if (nHalfedges >= ExplicitTwinTopology::kNone || nEdges >= ExplicitTwinTopology::kNone) {
+  if (nHalfedges >= ImplicitTwinTopology::kNone || nEdges >= ImplicitTwinTopology::kNone) {
     throw std::runtime_error(std::string(call) + ": the mesh has too many halfedges for 32-bit indices");
   }
 
-  // Plain arrays over the raw index space (dead slots have no edge halfedge and are skipped).
-  const std::vector<size_t>& rawNext = mesh.rawHalfedgeNext();
-  const std::vector<size_t>& rawTail = mesh.rawHalfedgeVertex();
-  std::vector<uint32_t> next(nHalfedges), tail(nHalfedges), edges(nHalfedges);
-  std::vector<uint32_t> twins(nHalfedges, ExplicitTwinTopology::kNone), edgeHalfedges(nEdges, ExplicitTwinTopology::kNone);
-  const bool implicit = mesh.usesImplicitTwin();
+  // 32-bit copies of the connectivity over the raw index space (dead slots are never flipped).
+  const size_t* rawNext = mesh.rawHalfedgeNext().data();
+  const size_t* rawTail = mesh.rawHalfedgeVertex().data();
+  FreshBuffer<uint32_t> next = allocateFresh<uint32_t>(nHalfedges), tail = allocateFresh<uint32_t>(nHalfedges);
+  MESHQ_PARALLEL_FOR(nHalfedges)
   for (size_t h = 0; h < nHalfedges; h++) {
     next[h] = narrow(rawNext[h]);
     tail[h] = narrow(rawTail[h]);
-    edges[h] = implicit ? static_cast<uint32_t>(h / 2) : narrow(mesh.rawHalfedgeEdge()[h]);
   }
-  for (Edge e : mesh.edges()) {
-    const Halfedge a1 = e.halfedge();
-    edgeHalfedges[e.getIndex()] = static_cast<uint32_t>(a1.getIndex());
-    if (e.isBoundary() || !e.isManifold()) continue;
-    const Halfedge b1 = a1.sibling();
-    // Disagreeing orientations (not on a loop edge, whose two halfedges both count as aligned):
-    // the kernel's rotation assumes agreeing faces.
-    if (a1.orientation() == b1.orientation() && a1.vertex() != a1.tipVertex()) {
-      return flipWithHandles(mesh, edgeLengths, test, delaunayEPS);
-    }
-    twins[a1.getIndex()] = static_cast<uint32_t>(b1.getIndex());
-    twins[b1.getIndex()] = static_cast<uint32_t>(a1.getIndex());
-  }
-
-  ExplicitTwinTopology topology{next.data(), tail.data(), edges.data(), twins.data(), edgeHalfedges.data()};
   std::vector<uint32_t> flipped;
-  const size_t nFlips =
-      flipToDelaunayArrays(topology, edgeLengths.raw().data(), nEdges, test, delaunayEPS, &flipped);
+  size_t nFlips = 0;
+  double* lengths = edgeLengths.raw().data();
+  if (mesh.usesImplicitTwin()) {
+    // twin = h ^ 1; boundary edges (an exterior halfedge) and dead slots are fixed.
+    const size_t* rawFace = mesh.rawHalfedgeFace().data();
+    const size_t nFaces = mesh.nFacesCapacity();
+    FreshBuffer<char> fixed = allocateFresh<char>(nEdges);
+    MESHQ_PARALLEL_FOR(nEdges)
+    for (size_t e = 0; e < nEdges; e++) {
+      fixed[e] = rawNext[2 * e] == INVALID_IND || rawFace[2 * e] >= nFaces || rawFace[2 * e + 1] >= nFaces;
+    }
+    ImplicitTwinTopology topology{next.get(), tail.get(), fixed.get()};
+    nFlips = flipToDelaunayArrays(topology, lengths, nEdges, test, delaunayEPS, &flipped);
+  } else {
+    // The mesh's own edge and sibling arrays. The kernel's rotation assumes agreeing faces: a
+    // two-halfedge edge whose halfedges leave the same vertex (and is no loop) sends the mesh to
+    // the element-handle loop.
+    const size_t* rawSibling = mesh.rawHalfedgeSibling().data();
+    bool disagreeing = false;
+#pragma omp parallel for schedule(static) reduction(|| : disagreeing) if (nHalfedges >= kMinParallelIterations)
+    for (size_t h = 0; h < nHalfedges; h++) {
+      if (rawNext[h] == INVALID_IND) continue;
+      const size_t s = rawSibling[h];
+      if (s == h || rawSibling[s] != h) continue;
+      if (rawTail[s] == rawTail[h] && rawTail[rawNext[h]] != rawTail[h]) disagreeing = true;
+    }
+    if (disagreeing) return flipWithHandles(mesh, edgeLengths, test, delaunayEPS);
+    SiblingTopology topology{next.get(), tail.get(), mesh.rawHalfedgeEdge().data(), rawSibling,
+                             mesh.rawEdgeHalfedge().data()};
+    nFlips = flipToDelaunayArrays(topology, lengths, nEdges, test, delaunayEPS, &flipped);
+  }
   for (uint32_t e : flipped) {
     if (!mesh.flip(mesh.edge(e), false)) {
       throw std::logic_error(std::string(call) + ": SurfaceMesh::flip refused edge e" + std::to_string(e) +

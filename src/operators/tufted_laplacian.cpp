@@ -12,6 +12,7 @@
 #include "operators/intrinsic_length_checks.h"
 #include "operators/kernels/intrinsic_delaunay_flips.h"
 #include "operators/kernels/tufted_cover.h"
+#include "utilities/fresh_buffer.h"
 #include "utilities/parallel_for.h"
 
 #include <cmath>
@@ -40,12 +41,14 @@ TriangleSoupEdges soupFromMesh(const MeshView& m, const Vector3* positions) {
   }
   TriangleSoupEdges soup;
   soup.nVertices = m.nVertices;
-  soup.corners.resize(3 * nTriangles);
-  soup.edgeTail.resize(nMeshEdges + nDiagonals);
-  soup.edgeLengths.resize(nMeshEdges + nDiagonals);
-  soup.sideStart.resize(nMeshEdges + nDiagonals + 1);
-  soup.sides.resize(3 * nTriangles);
-  std::vector<uint32_t> halfedgeSide(m.nHalfedges, 0);
+  soup.nTriangles = nTriangles;
+  soup.nEdges = nMeshEdges + nDiagonals;
+  soup.corners = allocateFresh<uint32_t>(3 * nTriangles);
+  soup.edgeTail = allocateFresh<uint32_t>(soup.nEdges);
+  soup.edgeLengths = allocateFresh<double>(soup.nEdges);
+  soup.sideStart = allocateFresh<uint32_t>(soup.nEdges + 1);
+  soup.sides = allocateFresh<uint32_t>(3 * nTriangles);
+  FreshBuffer<uint32_t> halfedgeSide = allocateFresh<uint32_t>(m.nHalfedges); // interior halfedges only
 
   // Corners and the side code of every interior halfedge: for the fan (v0, v_i, v_{i+1}),
   // i = 1 .. d − 2, of a face with sides h_0 .. h_{d−1}, h_0 is side 0 of the first triangle, h_i
@@ -80,7 +83,7 @@ TriangleSoupEdges soupFromMesh(const MeshView& m, const Vector3* positions) {
       h = m.heSibling[h];
     } while (h != first);
   };
-  std::vector<uint32_t>& start = soup.sideStart;
+  uint32_t* start = soup.sideStart.get();
   start[0] = 0;
   for (size_t e = 0; e < nMeshEdges; e++) {
     uint32_t count = 0;
@@ -150,10 +153,11 @@ buildTuftedLaplacian(SurfaceMesh& mesh, EmbeddedGeometryInterface& geom, double 
       if (relativeMollificationFactor > 0.) mollifySoupLengths(soup, relativeMollificationFactor);
       cover = buildTuftedCoverArrays(soup);
     }
-    ImplicitTwinTopology topology{cover.next.data(), cover.tail.data()};
-    flipToDelaunayArrays(topology, cover.lengths.data(), cover.lengths.size(), DelaunayTest::Euclidean, 1e-6);
+    ImplicitTwinTopology topology{cover.next.get(), cover.tail.get()};
+    flipToDelaunayArrays(topology, cover.lengths.get(), cover.nEdges, DelaunayTest::Euclidean, 1e-6);
     // The cover has twice the input's area: halve both matrices (as the reference does).
-    assembleClosedTriangulationOperators(cover.next, cover.tail, cover.lengths, m.nVertices, 0.5, L, M);
+    assembleClosedTriangulationOperators(cover.next.get(), cover.tail.get(), cover.lengths.get(), cover.nEdges,
+                                         m.nVertices, 0.5, L, M);
   }
   return std::make_tuple(std::move(L), std::move(M));
 }

@@ -22,6 +22,7 @@
 // (c, d, b) and (d, c, a)), so a replay of the recorded flips on the mesh reproduces the arrays.
 
 #include "geometry/kernels/triangle_from_lengths.h"
+#include "utilities/fresh_buffer.h"
 
 #include <cmath>
 #include <cstddef>
@@ -65,28 +66,37 @@ inline double diamondFlippedLength(const DiamondLengths& d, DelaunayTest test) {
   return std::hypot(dx, dy);
 }
 
-// Topology with twin(h) = h ^ 1 and edge(h) = h / 2 (every edge has two halfedges: a closed,
-// edge-manifold triangulation such as the tufted cover).
+// Topology with twin(h) = h ^ 1 and edge(h) = h / 2: the tufted cover (closed: fixed = nullptr)
+// and a ManifoldSurfaceMesh, whose boundary and dead edges are marked in fixed[e] (never flipped).
 struct ImplicitTwinTopology {
   uint32_t* next;
   uint32_t* tail;
+  const char* fixed = nullptr;
   static constexpr uint32_t kNone = UINT32_MAX;
   uint32_t edge(uint32_t h) const { return h >> 1; }
   uint32_t edgeHalfedge(uint32_t e) const { return 2 * e; }
-  uint32_t twin(uint32_t h) const { return h ^ 1; }
+  uint32_t twin(uint32_t h) const { return fixed && fixed[h >> 1] ? kNone : h ^ 1; }
 };
 
-// Topology with explicit arrays: twin[h] = kNone where h's edge is boundary, non-manifold or dead.
-struct ExplicitTwinTopology {
+// Topology of a general SurfaceMesh, read from its own (read-only) edge and sibling arrays, which
+// flips do not change: the twin of h is its sibling when the edge has exactly two halfedges, else
+// kNone (boundary: h is its own sibling; non-manifold: three or more). Dead edges have no halfedge.
+struct SiblingTopology {
   uint32_t* next;
   uint32_t* tail;
-  const uint32_t* edges;
-  const uint32_t* twins;
-  const uint32_t* edgeHalfedges; // kNone: a dead edge
+  const size_t* edges;
+  const size_t* siblings;
+  const size_t* edgeHalfedges;
   static constexpr uint32_t kNone = UINT32_MAX;
-  uint32_t edge(uint32_t h) const { return edges[h]; }
-  uint32_t edgeHalfedge(uint32_t e) const { return edgeHalfedges[e]; }
-  uint32_t twin(uint32_t h) const { return twins[h]; }
+  uint32_t edge(uint32_t h) const { return static_cast<uint32_t>(edges[h]); }
+  uint32_t edgeHalfedge(uint32_t e) const {
+    const size_t h = edgeHalfedges[e];
+    return h == INVALID_IND ? kNone : static_cast<uint32_t>(h);
+  }
+  uint32_t twin(uint32_t h) const {
+    const size_t s = siblings[h];
+    return s == h || siblings[s] != h ? kNone : static_cast<uint32_t>(s);
+  }
 };
 
 // Flips edges of the triangulation until every flippable edge is Delaunay (see the discipline
@@ -100,13 +110,13 @@ size_t flipToDelaunayArrays(Topology& t, double* lengths, size_t nEdges, Delauna
                             std::vector<uint32_t>* flipped = nullptr) {
   const uint32_t none = Topology::kNone;
   // Ring buffer: each edge is in the queue at most once, so nEdges slots suffice.
-  std::vector<uint32_t> queue(nEdges);
-  std::vector<char> inQueue(nEdges, 0);
+  FreshBuffer<uint32_t> queue = allocateFresh<uint32_t>(nEdges);
+  FreshBuffer<char> inQueue = allocateFresh<char>(nEdges);
   size_t head = 0, count = 0;
   for (size_t e = 0; e < nEdges; e++) {
-    if (t.edgeHalfedge(static_cast<uint32_t>(e)) == none) continue;
-    queue[count++] = static_cast<uint32_t>(e);
-    inQueue[e] = 1;
+    const bool live = t.edgeHalfedge(static_cast<uint32_t>(e)) != none;
+    inQueue[e] = live;
+    if (live) queue[count++] = static_cast<uint32_t>(e);
   }
   auto push = [&](uint32_t e) {
     if (inQueue[e]) return;

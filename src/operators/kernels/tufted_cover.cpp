@@ -15,7 +15,7 @@ namespace geometrycentral {
 namespace surface {
 
 void sortSidesAroundEdges(TriangleSoupEdges& soup, const Vector3* positions) {
-  const size_t nEdges = soup.nEdges();
+  const size_t nEdges = soup.nEdges;
   std::vector<uint32_t> items;
   std::vector<double> angles;
   for (size_t e = 0; e < nEdges; e++) {
@@ -27,25 +27,25 @@ void sortSidesAroundEdges(TriangleSoupEdges& soup, const Vector3* positions) {
     const uint32_t u = soup.edgeTail[e], v = a0 == u ? b0 : a0;
     const Vector3 pTail = positions[u];
     const std::array<Vector3, 2> basis = (positions[v] - pTail).buildTangentBasis();
-    items.assign(soup.sides.begin() + first, soup.sides.begin() + last);
+    items.assign(soup.sides.get() + first, soup.sides.get() + last);
     angles.clear();
     for (uint32_t s : items) {
       const uint32_t t = s / 3, k = s % 3;
       angles.push_back(tuftedGluingAngle(pTail, basis, positions[soup.corners[3 * t + (k + 2) % 3]]));
     }
     sortByDecreasingGluingAngle(items, angles);
-    std::copy(items.begin(), items.end(), soup.sides.begin() + first);
+    std::copy(items.begin(), items.end(), soup.sides.get() + first);
   }
 }
 
 void mollifySoupLengths(TriangleSoupEdges& soup, double relativeFactor) {
-  const size_t nEdges = soup.nEdges(), nTriangles = soup.nTriangles();
+  const size_t nEdges = soup.nEdges, nTriangles = soup.nTriangles;
   if (nEdges == 0) return;
   double sum = 0.;
   for (size_t e = 0; e < nEdges; e++) sum += soup.edgeLengths[e]; // in edge order, as the reference
   const double delta = sum / static_cast<double>(nEdges) * relativeFactor;
   // Side k of triangle t lies on the edge whose side list holds 3t + k.
-  std::vector<uint32_t> sideEdge(3 * nTriangles);
+  FreshBuffer<uint32_t> sideEdge = allocateFresh<uint32_t>(3 * nTriangles);
   for (size_t e = 0; e < nEdges; e++) {
     for (uint32_t i = soup.sideStart[e]; i < soup.sideStart[e + 1]; i++) sideEdge[soup.sides[i]] = static_cast<uint32_t>(e);
   }
@@ -61,11 +61,13 @@ void mollifySoupLengths(TriangleSoupEdges& soup, double relativeFactor) {
 }
 
 TuftedCoverArrays buildTuftedCoverArrays(const TriangleSoupEdges& soup) {
-  const size_t nEdges = soup.nEdges(), nTriangles = soup.nTriangles();
+  const size_t nEdges = soup.nEdges, nTriangles = soup.nTriangles;
   TuftedCoverArrays cover;
-  cover.lengths.resize(3 * nTriangles);
+  cover.nHalfedges = 6 * nTriangles;
+  cover.nEdges = 3 * nTriangles;
+  cover.lengths = allocateFresh<double>(cover.nEdges);
   // sheetHalfedge[6t + k] (front side k) and [6t + 3 + k] (back side k): the cover halfedge.
-  std::vector<uint32_t> sheetHalfedge(6 * nTriangles);
+  FreshBuffer<uint32_t> sheetHalfedge = allocateFresh<uint32_t>(6 * nTriangles);
   MESHQ_PARALLEL_FOR(nEdges)
   for (size_t e = 0; e < nEdges; e++) {
     const uint32_t first = soup.sideStart[e], m = soup.sideStart[e + 1] - first, u = soup.edgeTail[e];
@@ -82,8 +84,8 @@ TuftedCoverArrays buildTuftedCoverArrays(const TriangleSoupEdges& soup) {
       cover.lengths[k] = soup.edgeLengths[e];
     }
   }
-  cover.next.resize(6 * nTriangles);
-  cover.tail.resize(6 * nTriangles);
+  cover.next = allocateFresh<uint32_t>(cover.nHalfedges);
+  cover.tail = allocateFresh<uint32_t>(cover.nHalfedges);
   MESHQ_PARALLEL_FOR(nTriangles)
   for (size_t t = 0; t < nTriangles; t++) {
     const uint32_t* h = &sheetHalfedge[6 * t];
@@ -98,17 +100,17 @@ TuftedCoverArrays buildTuftedCoverArrays(const TriangleSoupEdges& soup) {
   return cover;
 }
 
-void assembleClosedTriangulationOperators(const std::vector<uint32_t>& next, const std::vector<uint32_t>& tail,
-                                          const std::vector<double>& lengths, size_t nVertices, double scale,
+void assembleClosedTriangulationOperators(const uint32_t* next, const uint32_t* tail, const double* lengths,
+                                          size_t nEdges, size_t nVertices, double scale,
                                           Eigen::SparseMatrix<double>& L, Eigen::SparseMatrix<double>& M) {
-  const size_t nEdges = lengths.size(), nHalfedges = next.size();
+  const size_t nHalfedges = 2 * nEdges;
   // ½ cot of the corner opposite h, in h's triangle.
   auto halfCotan = [&](uint32_t h) {
     const uint32_t n = next[h], nn = next[n];
     const double lij = lengths[h >> 1], ljk = lengths[n >> 1], lki = lengths[nn >> 1];
     return halfCotanFromLengths(lij, ljk, lki, triangleAreaFromLengths(lij, ljk, lki));
   };
-  std::vector<double> weights(nEdges);
+  FreshBuffer<double> weights = allocateFresh<double>(nEdges);
   MESHQ_PARALLEL_FOR(nEdges)
   for (size_t k = 0; k < nEdges; k++) {
     weights[k] = scale * (halfCotan(static_cast<uint32_t>(2 * k)) + halfCotan(static_cast<uint32_t>(2 * k + 1)));
@@ -116,7 +118,7 @@ void assembleClosedTriangulationOperators(const std::vector<uint32_t>& next, con
   auto ends = [&](size_t k) { return std::make_pair(size_t(tail[2 * k]), size_t(tail[2 * k + 1])); };
   auto contribution = [&](size_t k, int) { return CouplingContribution<double>{weights[k], -weights[k]}; };
   assembleCoupledMatrix<double>(nVertices, nEdges, ends, contribution, L);
-  weights = std::vector<double>();
+  weights.reset();
 
   // Lumped mass, face by face (each face once, from its smallest halfedge), in halfedge order.
   std::vector<double> mass(nVertices, 0.);

@@ -16,6 +16,7 @@
 // edge's sides + i) has halfedges 2k (the v -> u sheet of s_i) and 2k + 1, so twin(h) = h ^ 1.
 
 #include "geometrycentral/utilities/vector3.h"
+#include "utilities/fresh_buffer.h"
 
 #include <Eigen/SparseCore>
 
@@ -30,20 +31,18 @@ namespace geometrycentral {
 namespace surface {
 
 struct TriangleSoupEdges {
-  size_t nVertices = 0;
-  std::vector<uint32_t> corners;      // 3T vertex indices
-  std::vector<uint32_t> sideStart;    // E + 1: the sides of original edge e are sides[sideStart[e] ..]
-  std::vector<uint32_t> sides;        // 3T side codes 3t + k
-  std::vector<uint32_t> edgeTail;     // E: u, the reference direction's tail
-  std::vector<double> edgeLengths;    // E
-  size_t nTriangles() const { return corners.size() / 3; }
-  size_t nEdges() const { return edgeTail.size(); }
+  size_t nVertices = 0, nTriangles = 0, nEdges = 0;
+  FreshBuffer<uint32_t> corners;     // 3T vertex indices
+  FreshBuffer<uint32_t> sideStart;   // E + 1: the sides of original edge e are sides[sideStart[e] ..]
+  FreshBuffer<uint32_t> sides;       // 3T side codes 3t + k
+  FreshBuffer<uint32_t> edgeTail;    // E: u, the reference direction's tail
+  FreshBuffer<double> edgeLengths;   // E
 };
 
 struct TuftedCoverArrays {
-  std::vector<uint32_t> next; // 6T
-  std::vector<uint32_t> tail; // 6T
-  std::vector<double> lengths; // 3T, per cover edge
+  size_t nHalfedges = 0, nEdges = 0; // 6T, 3T
+  FreshBuffer<uint32_t> next, tail;  // per halfedge
+  FreshBuffer<double> lengths;       // per cover edge
 };
 
 // The angle used to order the faces around an edge: the direction of the face's third vertex q
@@ -84,8 +83,8 @@ TuftedCoverArrays buildTuftedCoverArrays(const TriangleSoupEdges& soup);
 // w_k = ½(cot α + cot β) from the lengths (Kahan's area), L_ii += w, L_jj += w, L_ij = L_ji −= w.
 // Deterministic: the weights are computed edge by edge and summed per column in row order; the
 // masses are summed face by face in halfedge order.
-void assembleClosedTriangulationOperators(const std::vector<uint32_t>& next, const std::vector<uint32_t>& tail,
-                                          const std::vector<double>& lengths, size_t nVertices, double scale,
+void assembleClosedTriangulationOperators(const uint32_t* next, const uint32_t* tail, const double* lengths,
+                                          size_t nEdges, size_t nVertices, double scale,
                                           Eigen::SparseMatrix<double>& L, Eigen::SparseMatrix<double>& M);
 
 } // namespace surface
