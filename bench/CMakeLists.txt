@@ -16,7 +16,7 @@ set(BENCH_MESH_DIRS
   MESHQ_BENCH_GENERATED_MESH_DIR="${PROJECT_BINARY_DIR}/tmp/bench-meshes"
   MESHQ_BENCH_SHARED_MESH_DIR="${PROJECT_SOURCE_DIR}/../shared/meshes")
 set(BENCH_COMMON_SOURCES bench_main.cpp bench_cases.cpp bench_meshes.cpp plain_mesh_files.cpp quantity_cases.cpp
-  solver_cases.cpp mutation_cases.cpp)
+  solver_cases.cpp mutation_cases.cpp robust_cases.cpp)
 set(BENCH_MEMORY_SOURCES memory_probe.cpp plain_mesh_files.cpp quantity_cases.cpp)
 file(GLOB BENCH_BARE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bare/*.cpp)
 

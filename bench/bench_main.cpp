@@ -11,6 +11,7 @@
 #include "bench_cases.h"
 #include "bench_meshes.h"
 #include "mutation_cases.h"
+#include "robust_cases.h"
 #include "solver_cases.h"
 
 #ifdef MESHQ_BENCH_MESHQ
@@ -94,11 +95,13 @@ int main(int argc, char** argv) {
     bench::registerMeshBenchmarks(mesh);
     bench::registerSolverBenchmarks(mesh);
     bench::registerMutationBenchmarks(mesh);
+    bench::registerRobustBenchmarks(mesh);
 #ifdef MESHQ_BENCH_MESHQ
     if (s.bareBaselines) {
       bench::registerBareBenchmarks(mesh);
       bench::registerBareSolverBenchmarks(mesh);
       bench::registerBareMutationBenchmarks(mesh);
+      bench::registerBareRobustBenchmarks(mesh);
     }
     bench::registerMachineCeilingBenchmarks(mesh);
 #endif

@@ -8,6 +8,7 @@
 //   bare-quantity/<name>           the bare kernel, single-threaded; the counter relDiffToMeshq
 //                                  is its result's relative difference to meshq's quantity
 //   bare-mutation/{flip,split}     the index updates on plain arrays (bare_mutation.cpp)
+//   bare-robust/flip-to-delaunay   the intrinsic Delaunay flip loop on plain arrays (bare_delaunay.cpp)
 
 #include <string>
 
@@ -15,5 +16,6 @@ namespace bench {
 
 void registerBareBenchmarks(const std::string& meshName);
 void registerBareMutationBenchmarks(const std::string& meshName);
+void registerBareRobustBenchmarks(const std::string& meshName);
 
 } // namespace bench
