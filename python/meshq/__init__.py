@@ -36,6 +36,7 @@ __all__ = [
     "quantity_names",
     "quantity_table",
     "read",
+    "robust_laplacian",
     "set_num_threads",
     "write",
 ]
@@ -111,7 +112,7 @@ def _face_lists(faces):
     return offsets, indices
 
 
-def _check_faces(offsets, indices, n_vertices):
+def _check_faces(offsets, indices, n_vertices, allow_unused=False):
     degrees = _np.diff(offsets)
     short = _np.flatnonzero(degrees < 3)
     if short.size:
@@ -124,6 +125,8 @@ def _check_faces(offsets, indices, n_vertices):
         value = int(indices[k])
         problem = "is negative" if value < 0 else f"is out of range (vertices has {n_vertices} rows)"
         raise ValueError(f"faces: face {f} corner {k - int(offsets[f])} has vertex index {value}, which {problem}")
+    if allow_unused:
+        return
     used = _np.zeros(n_vertices, dtype=bool)
     used[indices] = True
     unused = _np.flatnonzero(~used)
@@ -165,3 +168,48 @@ def from_arrays(vertices, faces, manifold=False):
 def quantity_names():
     """The C++ names of every quantity, in the list's order (include/meshq/quantity_list.h)."""
     return [row["name"] for row in quantity_table()]
+
+
+def robust_laplacian(vertices, faces, mollify_factor=1e-5):
+    """The tufted Laplacian of a triangle (or polygon) soup -> (L, M), scipy.sparse.csc_matrix (n, n).
+
+    Sharp & Crane, "A Laplacian for Nonmanifold Triangle Meshes" (SGP 2020), as C++'s
+    buildTuftedLaplacian (geometrycentral/surface/tufted_laplacian.h): L is positive semidefinite with
+    L_ij <= 0 off the diagonal and rows summing to 0, M is the diagonal lumped mass summing to the
+    (mollified) area, for any input: non-manifold, with boundary, degenerate faces, several pieces.
+    The positional arguments, the mollify_factor keyword and its default are those of the
+    robust_laplacian package's mesh_laplacian: vertices (n, 3), faces an (m, k) integer array or a list of index lists
+    (polygons are fan-triangulated from their first vertex; the robust_laplacian package takes
+    triangles only). mollify_factor (>= 0; 0 turns it off) is relative to the mean edge length.
+    Vertices used by no face get a zero row and column in L and zero mass. Errors as from_arrays,
+    and ValueError for a negative or non-finite mollify_factor.
+    """
+    positions = _vertex_array(vertices)
+    offsets, indices = _face_lists(faces)
+    n = positions.shape[0]
+    try:
+        factor = float(mollify_factor)
+    except (TypeError, ValueError):
+        raise TypeError(f"mollify_factor: expected a number, got {type(mollify_factor).__name__}") from None
+    if not _np.isfinite(factor) or factor < 0:
+        raise ValueError(f"mollify_factor: {factor} must be finite and non-negative")
+    _check_faces(offsets, indices, n, allow_unused=True)
+    used = _np.zeros(n, dtype=bool)
+    used[indices] = True
+    kept = _np.flatnonzero(used)
+    if kept.size == n:
+        mesh = _meshq._build_mesh(offsets, indices, False)
+        return _meshq._tufted_laplacian(VertexPositionGeometry(mesh, positions), factor)
+    # Vertices in no face: compute on the used ones, then place the rows back (zero rows elsewhere).
+    renumber = _np.full(n, -1, dtype=_np.int64)
+    renumber[kept] = _np.arange(kept.size)
+    mesh = _meshq._build_mesh(offsets, renumber[indices], False)
+    L, M = _meshq._tufted_laplacian(VertexPositionGeometry(mesh, positions[kept]), factor)
+    import scipy.sparse as _sparse
+
+    def expand(matrix):
+        coo = matrix.tocoo()
+        return _sparse.csc_matrix((coo.data, (kept[coo.row], kept[coo.col])), shape=(n, n))
+
+    return expand(L), expand(M)
+

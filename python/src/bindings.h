@@ -97,6 +97,8 @@ std::shared_ptr<MeshHandle> buildMesh(py::array_t<int64_t, py::array::c_style | 
                                       py::array_t<int64_t, py::array::c_style | py::array::forcecast> indices,
                                       bool manifold);
 void bindGeometry(py::module_& m);
+// _tufted_laplacian (robust_bindings.cpp).
+void bindRobustOperators(py::module_& m);
 
 // A VertexPositionGeometry on `mesh` with positions (nV, 3) in vertex index order.
 std::shared_ptr<GeometryHandle> makeVertexPositionGeometry(std::shared_ptr<MeshHandle> mesh,

@@ -85,6 +85,7 @@ PYBIND11_MODULE(_meshq, m) {
   registerExceptionTranslation();
   bindMesh(m);
   bindGeometry(m);
+  bindRobustOperators(m);
 
   m.def(
       "_read",
