@@ -479,7 +479,8 @@ TEST_F(CliExport, TuftedOperatorsTakeTheMollifyFactor) {
     expectSameMatrix(parseMatrixMarket(readFile(dir.path("L.mtx"))), L);
     expectSameMatrix(parseMatrixMarket(readFile(dir.path("M.mtx"))), M);
   }
-  CliResult bad = runCli({"compute", mesh, "-q", "tuftedLaplacian", "-o", dir.path("bad.mtx"), "--mollify-factor", "-1"});
+  CliResult bad =
+      runCli({"compute", mesh, "-q", "tuftedLaplacian", "-o", dir.path("bad.mtx"), "--mollify-factor", "-1"});
   EXPECT_NE(bad.exitCode, 0);
   EXPECT_NE(bad.err.find("--mollify-factor"), std::string::npos) << bad.err;
 }

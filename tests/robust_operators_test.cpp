@@ -58,8 +58,8 @@ double mollifiedArea(SurfaceMesh& mesh, VertexPositionGeometry& geom, double fac
 }
 
 // The properties of the tufted Laplacian (issue 19, "Correctness").
-void expectRobustOperator(SurfaceMesh& mesh, const SparseMatrix<double>& L, const SparseMatrix<double>& M,
-                          double area, const std::string& label, bool checkEigenvalues = true) {
+void expectRobustOperator(SurfaceMesh& mesh, const SparseMatrix<double>& L, const SparseMatrix<double>& M, double area,
+                          const std::string& label, bool checkEigenvalues = true) {
   const size_t n = mesh.nVertices();
   ASSERT_EQ(size_t(L.rows()), n) << label;
   ASSERT_EQ(size_t(M.rows()), n) << label;
@@ -116,12 +116,24 @@ std::vector<std::pair<std::string, TestMesh>> generatedMeshes() {
     fins.polygons.push_back({b, a, fins.positions.size() - 1});
   }
   fins.polygons.push_back(fins.polygons[10]);
-  return {{"tetrahedron", tetrahedron()},      {"icosphere", icosphere(2)},     {"torus", torus(1., 0.3, 12, 8)},
-          {"cylinder", cylinder(1., 2., 10, 4)}, {"grid", planarGrid(5, 4)},      {"mobius", mobiusStrip(12, 3)},
-          {"fan12", soup},                     {"bowtie", bowtie()},            {"hourglass", hourglass()},
-          {"flippedFaceTet", flippedFaceTet()}, {"twoComponents", twoComponents()}, {"cubeQuads", cubeQuads()},
-          {"quadGrid", planarQuadGrid(3, 3)},  {"zeroArea", degenerate},        {"repeated", repeated},
-          {"needles", needles},                {"fins", fins},                  {"triangle", singleTriangle()}};
+  return {{"tetrahedron", tetrahedron()},
+          {"icosphere", icosphere(2)},
+          {"torus", torus(1., 0.3, 12, 8)},
+          {"cylinder", cylinder(1., 2., 10, 4)},
+          {"grid", planarGrid(5, 4)},
+          {"mobius", mobiusStrip(12, 3)},
+          {"fan12", soup},
+          {"bowtie", bowtie()},
+          {"hourglass", hourglass()},
+          {"flippedFaceTet", flippedFaceTet()},
+          {"twoComponents", twoComponents()},
+          {"cubeQuads", cubeQuads()},
+          {"quadGrid", planarQuadGrid(3, 3)},
+          {"zeroArea", degenerate},
+          {"repeated", repeated},
+          {"needles", needles},
+          {"fins", fins},
+          {"triangle", singleTriangle()}};
 }
 
 TEST(RobustTuftedLaplacian, PropertiesOnGeneratedMeshes) {
@@ -129,7 +141,8 @@ TEST(RobustTuftedLaplacian, PropertiesOnGeneratedMeshes) {
     auto [mesh, geom] = makeGeneral(test);
     for (double factor : {1e-5, 1e-3}) {
       auto [L, M] = buildTuftedLaplacian(*mesh, *geom, factor);
-      expectRobustOperator(*mesh, L, M, mollifiedArea(*mesh, *geom, factor), name + " factor " + std::to_string(factor));
+      expectRobustOperator(*mesh, L, M, mollifiedArea(*mesh, *geom, factor),
+                           name + " factor " + std::to_string(factor));
     }
     if (name != "zeroArea" && name != "repeated") { // without mollification degenerate faces may give inf
       auto [L, M] = buildTuftedLaplacian(*mesh, *geom);
@@ -380,7 +393,7 @@ TestMesh jittered(TestMesh m, double amount, unsigned seed) {
 
 TEST(RobustFlipToDelaunay, MatchesLoopOfMeshFlipsAndIsDelaunay) {
   std::vector<std::pair<std::string, TestMesh>> cases = {
-      {"sphere", jittered(icosphere(2), 0.08, 1)},    {"slivers", sliverSphere(1)},
+      {"sphere", jittered(icosphere(2), 0.08, 1)},   {"slivers", sliverSphere(1)},
       {"grid", jittered(planarGrid(8, 6), 0.05, 2)}, {"cylinder", jittered(cylinder(1., 1., 14, 5), 0.1, 3)},
       {"fan", jittered(nonManifoldFan(6), 0.05, 4)}, {"torus", sliverTorus(1., 0.4, 10, 6)}};
   for (auto& [name, test] : cases) {
@@ -427,8 +440,8 @@ TEST(RobustFlipToDelaunay, BoundaryAndNonManifoldEdgesStay) {
       EXPECT_EQ(l[e], geom->edgeLengths[e]);
     }
   }
-  EXPECT_EQ(mesh->getFaceVertexList(), std::vector<std::vector<size_t>>(
-                                           {{0, 1, 2}, {0, 1, 3}, {0, 1, 4}, {0, 1, 5}, {0, 1, 6}}));
+  EXPECT_EQ(mesh->getFaceVertexList(),
+            std::vector<std::vector<size_t>>({{0, 1, 2}, {0, 1, 3}, {0, 1, 4}, {0, 1, 5}, {0, 1, 6}}));
 }
 
 TEST(RobustFlipToDelaunay, NonOrientableMeshUsesMeshFlips) {
@@ -489,7 +502,8 @@ TEST(RobustTuftedCover, IsClosedOrientedEdgeManifold) {
     EXPECT_TRUE(mesh->isEdgeManifold()) << name;
     EXPECT_TRUE(mesh->isOriented()) << name;
     EXPECT_FALSE(mesh->hasBoundary()) << name;
-    for (Edge e : mesh->edges()) EXPECT_EQ(l[e], norm(geom->vertexPositions[e.firstVertex()] - geom->vertexPositions[e.secondVertex()])) << name;
+    for (Edge e : mesh->edges())
+      EXPECT_EQ(l[e], norm(geom->vertexPositions[e.firstVertex()] - geom->vertexPositions[e.secondVertex()])) << name;
   }
   auto [manifold, manifoldGeom] = makeManifold(tetrahedron());
   manifoldGeom->requireEdgeLengths();

@@ -102,7 +102,8 @@ double probe(size_t i) { return std::sin(0.37 * double(i) + 0.11); }
 // |a − b| ≤ 1e-8 · max(|b|, scale).
 ::testing::AssertionResult close(double a, double b, double scale, const std::string& what) {
   if (valuesAgree(a, b, 1e-8, scale)) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << what << ": meshq " << a << " vs reference " << b << " (scale " << scale << ")";
+  return ::testing::AssertionFailure() << what << ": meshq " << a << " vs reference " << b << " (scale " << scale
+                                       << ")";
 }
 
 void compareOperators(const SparseMatrix<double>& L, const SparseMatrix<double>& M, const TuftedSection& ref,
@@ -171,10 +172,12 @@ void compareOperators(const SparseMatrix<double>& L, const SparseMatrix<double>&
 }
 
 std::vector<std::string> sharedMeshNames() {
-  return {"bob_small.ply", "cat_head.obj", "cow.obj", "dodecahedron_poly.obj", "fan3.obj", "fandisk.obj", "fox.ply",
-          "homer.obj", "hourglass_ico.obj", "lego.ply", "moebius.obj", "platonic_shelf.obj", "rocker-arm.obj",
-          "sphere_small.ply", "spot.obj", "stanford-bunny.obj", "stl_box_ascii.stl", "stl_box_binary.stl",
-          "teapot.obj", "tet.obj", "triple_vierbein.obj"};
+  return {"bob_small.ply",      "cat_head.obj",       "cow.obj",     "dodecahedron_poly.obj",
+          "fan3.obj",           "fandisk.obj",        "fox.ply",     "homer.obj",
+          "hourglass_ico.obj",  "lego.ply",           "moebius.obj", "platonic_shelf.obj",
+          "rocker-arm.obj",     "sphere_small.ply",   "spot.obj",    "stanford-bunny.obj",
+          "stl_box_ascii.stl",  "stl_box_binary.stl", "teapot.obj",  "tet.obj",
+          "triple_vierbein.obj"};
 }
 
 class RobustReference : public ::testing::TestWithParam<std::string> {};

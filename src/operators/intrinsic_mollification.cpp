@@ -23,7 +23,8 @@ void mollifyIntrinsicAbsolute(SurfaceMesh& mesh, EdgeData<double>& edgeLengths, 
   checkEdgeLengths("mollifyIntrinsicAbsolute", mesh, edgeLengths);
   double eps = 0.;
   for (Halfedge h : mesh.interiorHalfedges()) {
-    const double lA = edgeLengths[h.edge()], lB = edgeLengths[h.next().edge()], lC = edgeLengths[h.next().next().edge()];
+    const double lA = edgeLengths[h.edge()], lB = edgeLengths[h.next().edge()],
+                 lC = edgeLengths[h.next().next().edge()];
     eps = std::fmax(eps, lC - lA - lB + absoluteFactor);
   }
   for (Edge e : mesh.edges()) edgeLengths[e] += eps;

@@ -165,8 +165,8 @@ buildTuftedLaplacian(SurfaceMesh& mesh, EmbeddedGeometryInterface& geom, double 
 void buildIntrinsicTuftedCover(SurfaceMesh& mesh, EdgeData<double>& edgeLengths, EmbeddedGeometryInterface* posGeom) {
   const char* call = "buildIntrinsicTuftedCover";
   if (mesh.usesImplicitTwin()) {
-    throw std::invalid_argument(std::string(call) +
-                                ": needs a general SurfaceMesh (the cover doubles every face; use copyToSurfaceMesh())");
+    throw std::invalid_argument(
+        std::string(call) + ": needs a general SurfaceMesh (the cover doubles every face; use copyToSurfaceMesh())");
   }
   checkEdgeLengths(call, mesh, edgeLengths);
   if (posGeom) posGeom->requireVertexPositions();
@@ -223,7 +223,8 @@ void buildIntrinsicTuftedCover(SurfaceMesh& mesh, EdgeData<double>& edgeLengths,
 }
 
 std::tuple<SparseMatrix<double>, SparseMatrix<double>>
-buildIntrinsicDelaunayLaplacian(SurfaceMesh& mesh, IntrinsicGeometryInterface& geom, double relativeMollificationFactor) {
+buildIntrinsicDelaunayLaplacian(SurfaceMesh& mesh, IntrinsicGeometryInterface& geom,
+                                double relativeMollificationFactor) {
   checkFactor("buildIntrinsicDelaunayLaplacian", "relativeMollificationFactor", relativeMollificationFactor);
   geom.requireEdgeLengths();
   std::unique_ptr<SurfaceMesh> copy = mesh.copy(); // same raw indices, same dynamic type

@@ -47,7 +47,8 @@ void mollifySoupLengths(TriangleSoupEdges& soup, double relativeFactor) {
   // Side k of triangle t lies on the edge whose side list holds 3t + k.
   FreshBuffer<uint32_t> sideEdge = allocateFresh<uint32_t>(3 * nTriangles);
   for (size_t e = 0; e < nEdges; e++) {
-    for (uint32_t i = soup.sideStart[e]; i < soup.sideStart[e + 1]; i++) sideEdge[soup.sides[i]] = static_cast<uint32_t>(e);
+    for (uint32_t i = soup.sideStart[e]; i < soup.sideStart[e + 1]; i++)
+      sideEdge[soup.sides[i]] = static_cast<uint32_t>(e);
   }
   double eps = 0.;
   for (size_t t = 0; t < nTriangles; t++) {
@@ -101,8 +102,8 @@ TuftedCoverArrays buildTuftedCoverArrays(const TriangleSoupEdges& soup) {
 }
 
 void assembleClosedTriangulationOperators(const uint32_t* next, const uint32_t* tail, const double* lengths,
-                                          size_t nEdges, size_t nVertices, double scale,
-                                          Eigen::SparseMatrix<double>& L, Eigen::SparseMatrix<double>& M) {
+                                          size_t nEdges, size_t nVertices, double scale, Eigen::SparseMatrix<double>& L,
+                                          Eigen::SparseMatrix<double>& M) {
   const size_t nHalfedges = 2 * nEdges;
   // ½ cot of the corner opposite h, in h's triangle.
   auto halfCotan = [&](uint32_t h) {
@@ -125,13 +126,13 @@ void assembleClosedTriangulationOperators(const uint32_t* next, const uint32_t* 
   for (size_t h = 0; h < nHalfedges; h++) {
     const uint32_t n = next[h], nn = next[n];
     if (n < h || nn < h) continue;
-    const double third =
-        triangleAreaFromLengths(lengths[h >> 1], lengths[n >> 1], lengths[nn >> 1]) / 3.;
+    const double third = triangleAreaFromLengths(lengths[h >> 1], lengths[n >> 1], lengths[nn >> 1]) / 3.;
     mass[tail[h]] += third;
     mass[tail[n]] += third;
     mass[tail[nn]] += third;
   }
-  diagonalMatrixFrom(nVertices, [&](size_t v) { return scale * mass[v]; }, M);
+  diagonalMatrixFrom(
+      nVertices, [&](size_t v) { return scale * mass[v]; }, M);
 }
 
 } // namespace surface

@@ -32,11 +32,11 @@ namespace surface {
 
 struct TriangleSoupEdges {
   size_t nVertices = 0, nTriangles = 0, nEdges = 0;
-  FreshBuffer<uint32_t> corners;     // 3T vertex indices
-  FreshBuffer<uint32_t> sideStart;   // E + 1: the sides of original edge e are sides[sideStart[e] ..]
-  FreshBuffer<uint32_t> sides;       // 3T side codes 3t + k
-  FreshBuffer<uint32_t> edgeTail;    // E: u, the reference direction's tail
-  FreshBuffer<double> edgeLengths;   // E
+  FreshBuffer<uint32_t> corners;   // 3T vertex indices
+  FreshBuffer<uint32_t> sideStart; // E + 1: the sides of original edge e are sides[sideStart[e] ..]
+  FreshBuffer<uint32_t> sides;     // 3T side codes 3t + k
+  FreshBuffer<uint32_t> edgeTail;  // E: u, the reference direction's tail
+  FreshBuffer<double> edgeLengths; // E
 };
 
 struct TuftedCoverArrays {
@@ -84,8 +84,8 @@ TuftedCoverArrays buildTuftedCoverArrays(const TriangleSoupEdges& soup);
 // Deterministic: the weights are computed edge by edge and summed per column in row order; the
 // masses are summed face by face in halfedge order.
 void assembleClosedTriangulationOperators(const uint32_t* next, const uint32_t* tail, const double* lengths,
-                                          size_t nEdges, size_t nVertices, double scale,
-                                          Eigen::SparseMatrix<double>& L, Eigen::SparseMatrix<double>& M);
+                                          size_t nEdges, size_t nVertices, double scale, Eigen::SparseMatrix<double>& L,
+                                          Eigen::SparseMatrix<double>& M);
 
 } // namespace surface
 } // namespace geometrycentral
