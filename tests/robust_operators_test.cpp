@@ -19,8 +19,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <deque>
-#include <iostream>
 #include <random>
 #include <sstream>
 #include <string>
@@ -560,25 +560,49 @@ TEST(RobustErrors, NamesTheBadInput) {
 
 // ---- Edited meshes and threads
 
-TEST(RobustTuftedLaplacian, EditedMeshAndThreadCounts) {
-  auto [mesh, geom] = makeGeneral(sliverSphere(1));
-  auto [L1, M1] = buildTuftedLaplacian(*mesh, *geom, 1e-5);
+// Bitwise equal sparse matrices: the same pattern and the same bits.
+bool sameBits(const SparseMatrix<double>& a, const SparseMatrix<double>& b) {
+  if (a.rows() != b.rows() || a.nonZeros() != b.nonZeros()) return false;
+  for (Eigen::Index k = 0; k <= a.outerSize(); k++) {
+    if (a.outerIndexPtr()[k] != b.outerIndexPtr()[k]) return false;
+  }
+  for (Eigen::Index k = 0; k < a.nonZeros(); k++) {
+    if (a.innerIndexPtr()[k] != b.innerIndexPtr()[k]) return false;
+    if (std::memcmp(a.valuePtr() + k, b.valuePtr() + k, sizeof(double)) != 0) return false;
+  }
+  return true;
+}
+
+TEST(RobustTuftedLaplacian, SameBitsForAnyThreadCount) {
+  // 15,360 triangles: the cover's 46,080 edges run the parallel loops (20,000 iterations and up).
+  auto [mesh, geom] = makeGeneral(sliverSphere(4));
   const int threads = getNumThreads();
   setNumThreads(1);
+  auto [L1, M1] = buildTuftedLaplacian(*mesh, *geom, 1e-5);
+  setNumThreads(2);
   auto [L2, M2] = buildTuftedLaplacian(*mesh, *geom, 1e-5);
-  setNumThreads(std::max(2, threads));
+  setNumThreads(3);
   auto [L3, M3] = buildTuftedLaplacian(*mesh, *geom, 1e-5);
   setNumThreads(threads);
-  EXPECT_EQ(Eigen::MatrixXd(L1), Eigen::MatrixXd(L2));
-  EXPECT_EQ(Eigen::MatrixXd(L1), Eigen::MatrixXd(L3));
-  EXPECT_EQ(Eigen::MatrixXd(M1), Eigen::MatrixXd(M3));
-  // A flipped-then-unflipped edge changes nothing geometrically; an edited (uncompressed) mesh is
-  // read through a compressed copy.
-  Face f = mesh->duplicateFace(mesh->face(0));
-  (void)f;
+  EXPECT_TRUE(sameBits(L1, L2));
+  EXPECT_TRUE(sameBits(L1, L3));
+  EXPECT_TRUE(sameBits(M1, M2));
+  EXPECT_TRUE(sameBits(M1, M3));
+}
+
+// An edited (uncompressed) mesh is read through a compressed copy: the result is that of the
+// compressed mesh, bit for bit.
+TEST(RobustTuftedLaplacian, EditedMeshEqualsItsCompressedForm) {
+  auto [mesh, geom] = makeGeneral(sliverSphere(1));
+  mesh->duplicateFace(mesh->face(0));
   ASSERT_FALSE(mesh->isCompressed());
-  auto [L4, M4] = buildTuftedLaplacian(*mesh, *geom, 1e-5);
-  expectRobustOperator(*mesh, L4, M4, mollifiedArea(*mesh, *geom, 1e-5), "duplicated face");
+  auto [L, M] = buildTuftedLaplacian(*mesh, *geom, 1e-5);
+  expectRobustOperator(*mesh, L, M, mollifiedArea(*mesh, *geom, 1e-5), "duplicated face");
+  mesh->compress();
+  geom->refreshQuantities();
+  auto [Lc, Mc] = buildTuftedLaplacian(*mesh, *geom, 1e-5);
+  EXPECT_TRUE(sameBits(L, Lc));
+  EXPECT_TRUE(sameBits(M, Mc));
 }
 
 } // namespace

@@ -11,8 +11,8 @@
 // h, next(h), next(next(h)), as in the reference (use triangles; buildTuftedLaplacian triangulates
 // polygon faces before it mollifies).
 //
-// Throws std::invalid_argument when edgeLengths does not belong to mesh, when a length is NaN or
-// infinite (naming the edge), or when the factor is negative or not finite.
+// Throws std::invalid_argument when edgeLengths does not belong to mesh, when a length is NaN,
+// infinite or negative (naming the edge), or when the factor is negative or not finite.
 
 #include "geometrycentral/surface/intrinsic_geometry_interface.h"
 #include "geometrycentral/surface/surface_mesh.h"

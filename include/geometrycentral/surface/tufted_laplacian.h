@@ -11,21 +11,22 @@
 // triangulation with the same vertices, (4) flips to its intrinsic Delaunay triangulation
 // (simple_idt.h, FlipType::Euclidean, delaunayEPS = 1e-6), (5) the cotan Laplacian and lumped
 // (barycentric) mass of the cover, both halved, since the cover has twice the area. So M's
-// diagonal sums to the input's total area and L·1 = 0.
+// diagonal sums to the input's total area (the area of the mollified lengths when mollified) and
+// L·1 = 0.
 //
-// Conventions: rows and columns are the dense vertex indices (mesh.getVertexIndices()). An isolated
-// vertex (no face) has a zero row and column in L and zero mass. Without mollification a
+// Conventions: rows and columns are the dense vertex indices (mesh.getVertexIndices()). A vertex
+// without faces would get a zero row and column and zero mass (meshq meshes have none; Python's
+// meshq.robust_laplacian places such vertices back as zero rows). Without mollification a
 // degenerate face gives infinite or NaN entries (as in the reference) unless the flips remove it;
 // with a factor > 0 (robust_laplacian's default is 1e-5) every face of the cover has a positive area.
 //
 // Beyond the reference (which asserts triangular faces): a polygon face of degree d is first
 // split into the fan of d − 2 triangles (v0, v_i, v_{i+1}) from f.halfedge()'s tail — the
 // triangulation ManifoldSurfaceMesh::triangulate and the STL writer make — and its diagonals
-// are ordinary edges of the input (two sheets each in the cover, mollified like the rest). The
-// choice is unimportant where it matters least: on a planar face the flips of step (4) make the
-// triangles of the face Delaunay whatever the initial fan, so the result depends only on the
-// face's geometry; on a non-planar face the fan fixes the intrinsic surface, as any triangulation
-// would. The matrices equal those of the reference on the mesh fan-triangulated first.
+// are ordinary edges of the input (two sheets each in the cover, mollified like the rest). On a
+// planar face the choice does not matter: the flips of step (4) make the face's triangles Delaunay
+// whatever the fan, so the result depends only on the face's geometry; on a non-planar face the
+// fan fixes the intrinsic surface, as any triangulation would. The matrices equal those of the reference on the mesh fan-triangulated first.
 // Angular order at an edge with three or more faces: the angle of each face's third vertex about
 // the edge (from e.halfedge()'s tail, in the basis of Vector3::buildTangentBasis of the edge
 // vector), decreasing, sorted by std::sort as the reference does; a face whose angle is undefined
@@ -47,8 +48,9 @@ namespace geometrycentral {
 namespace surface {
 
 // (L, M) of the tufted cover (see above); the mollification δ is relativeMollificationFactor × the
-// mean edge length (0: none). The input mesh and geometry are not modified (no copy of the mesh is
-// made: the cover is built, flipped and assembled on plain arrays).
+// mean edge length (0: none). The input mesh and geometry are not modified. No copy of a compressed
+// mesh is made: the cover is built, flipped and assembled on plain arrays read from the mesh's (an
+// edited, uncompressed mesh is read through a compressed copy).
 std::tuple<SparseMatrix<double>, SparseMatrix<double>>
 buildTuftedLaplacian(SurfaceMesh& mesh, EmbeddedGeometryInterface& geom, double relativeMollificationFactor = 0.);
 
