@@ -89,6 +89,7 @@ PYBIND11_MODULE(_meshq, m) {
   bindMesh(m);
   bindGeometry(m);
   bindImmediates(m);
+  bindRobustOperators(m);
 
   m.def(
       "_read",
