@@ -13,6 +13,7 @@
 #include "plain_mesh_files.h"
 #include "quantity_cases.h"
 #include "quantity_members.h"
+#include "result_bytes.h"
 
 #include <sys/resource.h>
 
@@ -38,19 +39,6 @@ double currentResidentMegabytes() {
   }
   return 0.;
 }
-
-// The bytes a quantity's result occupies: the lower bound any implementation of the API pays to
-// hold it.
-template <typename E, typename T>
-size_t resultBytes(const MeshData<E, T>& data) {
-  return data.size() * sizeof(T);
-}
-template <typename T>
-size_t resultBytes(const Eigen::SparseMatrix<T>& A) {
-  using Index = typename Eigen::SparseMatrix<T>::StorageIndex;
-  return A.nonZeros() * (sizeof(T) + sizeof(Index)) + (A.outerSize() + 1) * sizeof(Index);
-}
-size_t resultBytes(double) { return sizeof(double); }
 
 size_t allResultBytes(VertexPositionGeometry& g) {
   size_t total = 0;
