@@ -3,7 +3,7 @@
 docs/BENCHMARKS.md ("The cold pass").
 
     cold_pass.py [--mesh spot_4 | --mesh PATH.obj] [--runs 5] [--threads 0] [--build-dir build-bench]
-                 [--out runs.jsonl] [--markdown]
+                 [--out runs.jsonl] [--markdown] [--report runs.jsonl]
 
 Each run is a fresh process: meshq_cold_pass, then gc_cold_pass, then meshq_cold_pass_floor with
 the result sizes meshq's run printed, alternating in that order --runs times, so load that comes
@@ -11,7 +11,8 @@ and goes hits all three alike. Prints the medians over the runs of the wall-cloc
 times (user + sys, all threads) of the load, of the whole pass and of every single cold require,
 their ratios (geometry-central's time over meshq's), meshq's pass as a multiple of the floor, and
 the peak resident sizes. --threads is meshq's and the floor's thread count (0: the library's
-default, all cores); geometry-central is single-threaded. --out keeps every run's JSON, one a line.
+default, all cores); geometry-central is single-threaded. --out keeps every run's JSON, one a line;
+--report prints the tables of such a file without running anything.
 """
 import argparse
 import json
@@ -42,7 +43,7 @@ def ratio(a, b):
 def fmt(x, digits=3):
     if x is None:
         return "–"
-    return "%.*g" % (digits, x) if x < 10 ** digits else "{:,.0f}".format(x)
+    return "%.*g" % (digits, x) if x < 10 ** digits - 0.5 else "{:,.0f}".format(x)
 
 
 def summarise(runs, metric):
@@ -59,17 +60,8 @@ def summarise(runs, metric):
     return out
 
 
-def main():
-    here = os.path.dirname(os.path.abspath(__file__))
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--mesh", default="spot_4")
-    parser.add_argument("--runs", type=int, default=5)
-    parser.add_argument("--threads", type=int, default=0)
-    parser.add_argument("--build-dir", default=os.path.join(os.path.dirname(here), "build-bench"))
-    parser.add_argument("--out", help="append every run's JSON here, one a line")
-    parser.add_argument("--markdown", action="store_true", help="print the tables as Markdown")
-    args = parser.parse_args()
-
+def measure(args):
+    """Runs meshq, geometry-central and the floor alternately; {implementation: [run records]}."""
     mesh = args.mesh if args.mesh.endswith(".obj") else os.path.join(args.build_dir, "tmp", "bench-meshes",
                                                                        args.mesh + ".obj")
     if not os.path.exists(mesh):
@@ -91,8 +83,32 @@ def main():
                 for impl in runs:
                     if runs[impl]:
                         out.write(json.dumps(runs[impl][-1]) + "\n")
-    runs = {impl: records for impl, records in runs.items() if records}
+    return {impl: records for impl, records in runs.items() if records}
 
+
+def load_runs(path):
+    """The run records saved with --out, by implementation."""
+    runs = {}
+    with open(path) as fh:
+        for line in fh:
+            record = json.loads(line)
+            runs.setdefault(record["implementation"], []).append(record)
+    return runs
+
+
+def main():
+    here = os.path.dirname(os.path.abspath(__file__))
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--mesh", default="spot_4")
+    parser.add_argument("--runs", type=int, default=5)
+    parser.add_argument("--threads", type=int, default=0)
+    parser.add_argument("--build-dir", default=os.path.join(os.path.dirname(here), "build-bench"))
+    parser.add_argument("--out", help="append every run's JSON here, one a line")
+    parser.add_argument("--markdown", action="store_true", help="print the tables as Markdown")
+    parser.add_argument("--report", metavar="RUNS.jsonl", help="only print the tables of runs saved with --out")
+    args = parser.parse_args()
+
+    runs = load_runs(args.report) if args.report else measure(args)
     wall, cpu = summarise(runs, "wall_ms"), summarise(runs, "cpu_ms")
     gc = "geometry-central"
     bar = "|" if args.markdown else ""
@@ -101,29 +117,33 @@ def main():
 
     first = runs["meshq"][0]
     print("%s: %d faces, %d runs of each, meshq threads: %s; medians, ms (CPU: user + sys, all threads)\n" %
-          (os.path.basename(mesh), first["faces"], args.runs, args.threads or "default"))
-    row("step", "meshq wall", "gc wall", "ratio", "meshq CPU", "gc CPU", "CPU ratio", "floor wall", "meshq / floor")
+          (os.path.basename(first["mesh"]), first["faces"], len(runs["meshq"]), first["threads"] or "default"))
+    row("step", "meshq wall", "gc wall", "ratio", "meshq CPU", "gc CPU", "CPU ratio", "floor wall", "floor CPU",
+        "meshq / floor (wall, CPU)")
     if args.markdown:
-        row(*["---"] + ["--:"] * 8)
+        row(*["---"] + ["--:"] * 9)
     for step in ["load", "pass"]:
-        floor = wall["floor"].get(step) if step == "pass" else None
+        floor_wall = wall["floor"].get(step) if step == "pass" else None
+        floor_cpu = cpu["floor"].get(step) if step == "pass" else None
+        multiple = "–" if floor_wall is None else "%s, %s" % (fmt(ratio(wall["meshq"][step], floor_wall)),
+                                                             fmt(ratio(cpu["meshq"][step], floor_cpu)))
         row(step, fmt(wall["meshq"][step]), fmt(wall.get(gc, {}).get(step)),
             fmt(ratio(wall.get(gc, {}).get(step), wall["meshq"][step])), fmt(cpu["meshq"][step]),
             fmt(cpu.get(gc, {}).get(step)), fmt(ratio(cpu.get(gc, {}).get(step), cpu["meshq"][step])),
-            fmt(floor), fmt(ratio(wall["meshq"][step], floor)))
+            fmt(floor_wall), fmt(floor_cpu), multiple)
     row("peak RSS MB", fmt(wall["meshq"]["peak_rss_mb"]), fmt(wall.get(gc, {}).get("peak_rss_mb")),
         fmt(ratio(wall["meshq"]["peak_rss_mb"], wall.get(gc, {}).get("peak_rss_mb"))) + " (meshq / gc)", "", "", "",
-        fmt(wall["floor"]["peak_rss_mb"]), "")
+        fmt(wall["floor"]["peak_rss_mb"]), "", "")
     print()
-    row("cold require", "meshq wall", "gc wall", "ratio", "meshq CPU", "gc CPU", "CPU ratio", "result MB", "")
+    row("cold require", "meshq wall", "gc wall", "ratio", "meshq CPU", "gc CPU", "CPU ratio", "result MB")
     if args.markdown:
-        row(*["---"] + ["--:"] * 8)
+        row(*["---"] + ["--:"] * 7)
     for q in first["quantities"]:
         name = q["name"]
         row(name, fmt(wall["meshq"][name]), fmt(wall.get(gc, {}).get(name)),
             fmt(ratio(wall.get(gc, {}).get(name), wall["meshq"][name])), fmt(cpu["meshq"][name]),
             fmt(cpu.get(gc, {}).get(name)), fmt(ratio(cpu.get(gc, {}).get(name), cpu["meshq"][name])),
-            fmt(q["result_bytes"] / 2 ** 20), "")
+            fmt(q["result_bytes"] / 2 ** 20))
 
 
 if __name__ == "__main__":
