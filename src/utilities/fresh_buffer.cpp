@@ -54,7 +54,7 @@ void* acquireFreshMemory(size_t& bytes) {
   }
   void* data = std::malloc(bytes > 0 ? bytes : 1);
   if (data == nullptr) throw std::bad_alloc();
-  adviseHugePages(data, bytes);
+  prepareFreshMemory(data, bytes);
   return data;
 }
 

@@ -15,6 +15,14 @@ namespace geometrycentral {
 // Advises huge pages for the 2 MiB-aligned part of [data, data + bytes) when bytes ≥ 4 MiB.
 void adviseHugePages(void* data, size_t bytes);
 
+// adviseHugePages, then, when bytes ≥ 4 MiB, faults the buffer's pages in from all threads
+// (madvise MADV_POPULATE_WRITE on pieces of whole huge pages, contents unchanged), for a fresh
+// result buffer that a kernel writes next. The kernel zeroes every fresh page on its first fault;
+// left to the first write of a parallel loop, whose threads take neighbouring chunks, both threads
+// fault the same huge page and one waits for (or repeats) the other's zeroing, and a serial
+// loop zeroes on one core. Here each huge page is zeroed once, the threads on different ones.
+void prepareFreshMemory(void* data, size_t bytes);
+
 // meshq keeps up to 256 MiB of large freed scratch buffers (those of the polygon operators) for
 // reuse, since fresh pages cost a page fault and zeroing on first touch. This returns them to the
 // system at once; they are otherwise reused or freed when a larger buffer is needed

@@ -56,7 +56,7 @@ public:
   MeshData(ParentMeshT& parentMesh) : MeshData(parentMesh, T()) {}
   MeshData(ParentMeshT& parentMesh, T initVal) : mesh(&parentMesh), defaultValue(initVal) {
     data.resize(elementCapacity<E>(mesh));
-    adviseHugePages(data.data(), sizeof(T) * data.size());
+    prepareFreshMemory(data.data(), sizeof(T) * data.size());
     for (Eigen::Index i = 0; i < data.size(); i++) data[i] = defaultValue;
     registerWithMesh();
   }
@@ -66,7 +66,7 @@ public:
   MeshData(ParentMeshT& parentMesh, Uninitialized) : mesh(&parentMesh), defaultValue() {
     static_assert(std::is_trivially_copyable<T>::value, "MeshData::Uninitialized needs a trivially copyable T");
     data.resize(elementCapacity<E>(mesh));
-    adviseHugePages(data.data(), sizeof(T) * data.size());
+    prepareFreshMemory(data.data(), sizeof(T) * data.size());
     registerWithMesh();
   }
   // Construct, then fromVector(vector).
