@@ -109,26 +109,28 @@ void assembleCoupledMatrix(size_t n, size_t nCouplings, EndsF ends, Contribution
                            Eigen::SparseMatrix<T>& matrix) {
   checkCouplingCounts(n, nCouplings);
 
-  // Bucket the incidences by column (counting sort, couplings in increasing order).
+  // Bucket the incidences by column (counting sort, couplings in increasing order). The column
+  // starts double as the insertion cursors (no cursor array of fresh memory): the sizes are
+  // counted one slot ahead (start[c + 2] = the size of column c), so that after the prefix sum
+  // start[c + 1] is column c's start; each insertion into column c advances start[c + 1], which
+  // therefore ends at the start of column c + 1.
   CouplingColumns columns;
-  columns.start.assign(n + 1, 0);
+  columns.start.assign(n + 2, 0);
   for (size_t k = 0; k < nCouplings; k++) {
     std::pair<size_t, size_t> ab = ends(k);
     if (ab.first == INVALID_IND) continue;
-    columns.start[ab.first + 1]++;
-    columns.start[ab.second + 1]++;
+    columns.start[ab.first + 2]++;
+    columns.start[ab.second + 2]++;
   }
-  for (size_t c = 0; c < n; c++) columns.start[c + 1] += columns.start[c];
-  columns.keys = allocateFresh<uint64_t>(columns.start[n]);
-  {
-    std::vector<uint32_t> cursor(columns.start.begin(), columns.start.end() - 1);
-    for (size_t k = 0; k < nCouplings; k++) {
-      std::pair<size_t, size_t> ab = ends(k);
-      if (ab.first == INVALID_IND) continue;
-      columns.keys[cursor[ab.first]++] = (uint64_t(ab.second) << 32) | (2 * k);
-      columns.keys[cursor[ab.second]++] = (uint64_t(ab.first) << 32) | (2 * k + 1);
-    }
+  for (size_t c = 2; c <= n + 1; c++) columns.start[c] += columns.start[c - 1];
+  columns.keys = allocateFresh<uint64_t>(columns.start[n + 1]);
+  for (size_t k = 0; k < nCouplings; k++) {
+    std::pair<size_t, size_t> ab = ends(k);
+    if (ab.first == INVALID_IND) continue;
+    columns.keys[columns.start[ab.first + 1]++] = (uint64_t(ab.second) << 32) | (2 * k);
+    columns.keys[columns.start[ab.second + 1]++] = (uint64_t(ab.first) << 32) | (2 * k + 1);
   }
+  columns.start.pop_back(); // start[0 .. n]: the column starts
   finishCouplingColumns(columns);
 
   // Gather each column: its rows in increasing order, the diagonal among them.

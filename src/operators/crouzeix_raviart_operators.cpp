@@ -7,7 +7,6 @@
 #include "operators/edge_walks.h"
 
 #include <utility>
-#include <vector>
 
 namespace geometrycentral {
 namespace surface {
@@ -51,9 +50,8 @@ void assembleCrouzeixRaviartLaplacian(const MeshView& m, const double* halfedgeC
 }
 
 void assembleCrouzeixRaviartMassMatrix(const MeshView& m, const double* faceAreas, Eigen::SparseMatrix<double>& M) {
-  std::vector<double> edgeAreas = edgeFaceAreaSums(m, faceAreas);
   diagonalMatrixFrom(
-      m.nEdges, [&](size_t e) { return edgeAreas[e] / 3.; }, M);
+      m.nEdges, [&](size_t e) { return edgeFaceAreaSum(m, faceAreas, e) / 3.; }, M);
 }
 
 void assembleCrouzeixRaviartConnectionLaplacian(const MeshView& m, const double* halfedgeCotanWeights,

@@ -5,8 +5,8 @@
 #include "operators/edge_walks.h"
 #include "operators/sparse_storage.h"
 
+#include <algorithm>
 #include <utility>
-#include <vector>
 
 namespace geometrycentral {
 namespace surface {
@@ -16,7 +16,10 @@ using StorageIndex = Eigen::SparseMatrix<double>::StorageIndex;
 
 // The nRows×nCols matrix whose row r holds perRow entries entry(r, s) = {column, value}, s < perRow.
 // A counting sort of the entries by column, visiting rows in increasing order, leaves each
-// column's rows sorted.
+// column's rows sorted. The column starts double as the insertion cursors, which spares a cursor
+// array of fresh memory: the sizes are counted one slot ahead (outer[c + 2] = the size of column
+// c), so that after the prefix sum outer[c + 1] is column c's start; each insertion into column c
+// advances outer[c + 1], which therefore ends at column c's end, the start of column c + 1.
 template <typename EntryF>
 void fromRows(size_t nRows, size_t nCols, size_t perRow, EntryF entry, Eigen::SparseMatrix<double>& matrix) {
   matrix.resize(nRows, nCols);
@@ -26,14 +29,16 @@ void fromRows(size_t nRows, size_t nCols, size_t perRow, EntryF entry, Eigen::Sp
   double* values = matrix.valuePtr();
   std::fill(outer, outer + nCols + 1, 0);
   for (size_t r = 0; r < nRows; r++) {
-    for (size_t s = 0; s < perRow; s++) outer[entry(r, s).first + 1]++;
+    for (size_t s = 0; s < perRow; s++) {
+      const size_t c = entry(r, s).first;
+      if (c + 2 <= nCols) outer[c + 2]++;
+    }
   }
-  for (size_t c = 0; c < nCols; c++) outer[c + 1] += outer[c];
-  std::vector<StorageIndex> cursor(outer, outer + nCols);
+  for (size_t c = 2; c <= nCols; c++) outer[c] += outer[c - 1];
   for (size_t r = 0; r < nRows; r++) {
     for (size_t s = 0; s < perRow; s++) {
       std::pair<size_t, double> e = entry(r, s);
-      StorageIndex pos = cursor[e.first]++;
+      StorageIndex pos = outer[e.first + 1]++;
       inner[pos] = static_cast<StorageIndex>(r);
       values[pos] = e.second;
     }

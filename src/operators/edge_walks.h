@@ -4,7 +4,6 @@
 #include "mesh/mesh_view.h"
 
 #include <cstddef>
-#include <vector>
 
 namespace geometrycentral {
 namespace surface {
@@ -41,9 +40,15 @@ inline bool twoSidedEdge(const MeshView& m, size_t e, size_t& a, size_t& b) {
   return b != a && m.heSibling[b] == a;
 }
 
-// Σ of the areas of the faces around each edge (both faces of an interior edge, one of a
-// boundary edge, all of a non-manifold edge).
-std::vector<double> edgeFaceAreaSums(const MeshView& m, const double* faceAreas);
+// Σ of the areas of the faces around edge e (both faces of an interior edge, one of a boundary
+// edge, all of a non-manifold edge), in the order of forEachInteriorHalfedgeOfEdge. Computed where
+// an operator needs it rather than into an edge array first: such an array would be 8 bytes of
+// fresh memory per edge, written once and read once.
+inline double edgeFaceAreaSum(const MeshView& m, const double* faceAreas, size_t e) {
+  double sum = 0;
+  forEachInteriorHalfedgeOfEdge(m, e, [&](size_t h) { sum += faceAreas[m.heFace[h]]; });
+  return sum;
+}
 
 } // namespace surface
 } // namespace geometrycentral

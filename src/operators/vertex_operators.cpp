@@ -6,7 +6,6 @@
 #include "operators/edge_walks.h"
 
 #include <utility>
-#include <vector>
 
 namespace geometrycentral {
 namespace surface {
@@ -32,9 +31,8 @@ void assembleCotanLaplacian(const MeshView& m, const double* edgeCotanWeights, E
 }
 
 void assembleVertexGalerkinMassMatrix(const MeshView& m, const double* faceAreas, Eigen::SparseMatrix<double>& M) {
-  std::vector<double> edgeAreas = edgeFaceAreaSums(m, faceAreas);
   auto contribution = [&](size_t e, int) {
-    double mass = edgeAreas[e] / 12.;
+    double mass = edgeFaceAreaSum(m, faceAreas, e) / 12.;
     return CouplingContribution<double>{mass, mass};
   };
   assembleOnEdges<double>(m, contribution, M);
