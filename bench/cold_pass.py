@@ -111,9 +111,9 @@ def main():
     runs = load_runs(args.report) if args.report else measure(args)
     wall, cpu = summarise(runs, "wall_ms"), summarise(runs, "cpu_ms")
     gc = "geometry-central"
-    bar = "|" if args.markdown else ""
     def row(*cells):
-        print(bar + (" | " if args.markdown else "  ").join(str(c) for c in cells) + bar)
+        text = [str(c) for c in cells]
+        print("| " + " | ".join(text) + " |" if args.markdown else "  ".join(text))
 
     first = runs["meshq"][0]
     print("%s: %d faces, %d runs of each, meshq threads: %s; medians, ms (CPU: user + sys, all threads)\n" %

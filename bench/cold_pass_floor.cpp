@@ -5,8 +5,9 @@
 // and for each one mallocs a buffer, advises huge pages for it as meshq does for large fresh
 // buffers, and writes every double of it in a parallel loop (static split, so each thread
 // first-touches its own half), keeping every buffer until the end as the pass keeps its results.
-// No mesh and no geometry (only meshq's huge-page advice): the cost is page faults, the kernel's page zeroing and the writes. Prints
-// one JSON object with the wall-clock and process CPU times and the peak resident size.
+// No mesh and no geometry (only meshq's huge-page advice): the cost is page faults, the kernel's
+// page zeroing and the writes. Prints one JSON object with the wall-clock and process CPU times
+// and the peak resident size.
 
 #include "geometrycentral/utilities/memory_advice.h"
 
