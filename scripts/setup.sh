@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs meshq's build dependencies from Debian's packages (run as root or with sudo available).
 set -euo pipefail
-packages=(cmake g++ make libeigen3-dev libsuitesparse-dev libopenblas0-serial libgtest-dev libbenchmark-dev
+packages=(cmake g++ make libeigen3-dev libsuitesparse-dev libopenblas0-pthread libgtest-dev libbenchmark-dev
           libcli11-dev libpng-dev
           nlohmann-json3-dev clang libclang-rt-14-dev libomp-dev python3
           pybind11-dev python3-dev python3-numpy python3-scipy python3-pytest python3-setuptools python3-pip
