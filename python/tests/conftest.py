@@ -9,7 +9,13 @@ import os
 import pathlib
 import subprocess
 
-import numpy as np
+# The BLAS on one thread, as in meshq-batch's Dask workers (their default environment): a
+# multithreaded OpenBLAS changes the last bits of LAPACK / ARPACK results (the eigenpairs) with its
+# thread count, and the batch tests compare the workers' .npz files with results computed here bit
+# for bit. Set before NumPy loads the BLAS.
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+
+import numpy as np  # noqa: E402
 import pytest
 
 REPO = pathlib.Path(__file__).resolve().parents[2]
