@@ -9,6 +9,7 @@
 #include "geometrycentral/surface/intrinsic_mollification.h"
 #include "geometrycentral/surface/simple_idt.h"
 #include "mesh/mesh_view.h"
+#include "operators/edge_walks.h"
 #include "operators/intrinsic_length_checks.h"
 #include "operators/kernels/intrinsic_delaunay_flips.h"
 #include "operators/kernels/tufted_cover.h"
@@ -70,19 +71,7 @@ TriangleSoupEdges soupFromMesh(const MeshView& m, const Vector3* positions) {
   }
 
   // Side lists: mesh edges (their interior halfedges), then two sides per diagonal.
-  auto forEachSide = [&](size_t e, auto body) {
-    const size_t first = m.edgeHalfedge(e);
-    if (m.implicitTwin) {
-      if (m.isInterior(first)) body(first);
-      if (m.isInterior(first ^ 1)) body(first ^ 1);
-      return;
-    }
-    size_t h = first;
-    do {
-      body(h);
-      h = m.heSibling[h];
-    } while (h != first);
-  };
+  auto forEachSide = [&](size_t e, auto body) { forEachInteriorHalfedgeOfEdge(m, e, body); };
   uint32_t* start = soup.sideStart.get();
   start[0] = 0;
   for (size_t e = 0; e < nMeshEdges; e++) {
