@@ -7,7 +7,7 @@ faces of each kind of work.
         [--count 300] [--spectrum 16] [--work DIR] [--json results.json]
 
 The dataset is made at run time from the triangle OBJ meshes of --meshes: each is midpoint-subdivided
-(/work/shared/tools/subdivide.py, or --subdivide) 0 to 3 times, smaller meshes more often, and each
+(../shared/tools/subdivide.py, or --subdivide) 0 to 3 times, smaller meshes more often, and each
 (mesh, level) is written in several copies whose vertices are moved by seeded Gaussian noise of 5 % of
 the mean edge length, alternately as OBJ and binary PLY, until there are --count files.
 
@@ -149,7 +149,7 @@ def batch_pass(folder, spectrum, out, workers):
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--meshes", type=pathlib.Path, default=REPO.parent / "shared" / "meshes")
-    parser.add_argument("--subdivide", type=pathlib.Path, default=pathlib.Path("/work/shared/tools/subdivide.py"))
+    parser.add_argument("--subdivide", type=pathlib.Path, default=REPO.parent / "shared" / "tools" / "subdivide.py")
     parser.add_argument("--count", type=int, default=300)
     parser.add_argument("--spectrum", type=int, default=16)
     parser.add_argument("--work", type=pathlib.Path, help="working folder (default: a temporary one, removed)")
