@@ -4,7 +4,7 @@
 //             read in place, without a copy. CHOLMOD's default would also try METIS when AMD's fill
 //             is high, as it is on mesh Laplacians: METIS's factor is ~30 % smaller there, but the
 //             ordering costs about as much as the whole AMD factorisation, more than a factor + solve
-//             or a few dozen further solves win back (docs/BENCHMARKS.md, Sparse solvers).
+//             or a hundred further solves win back (docs/BENCHMARKS.md, Sparse solvers).
 //   LU:       UMFPACK with its default strategy and iterative refinement (it keeps a copy of A).
 //   QR:       SPQR with its default ordering and rank tolerance; a wide A is factored as A^H.
 // Threads: Debian's CHOLMOD runs small OpenMP loops inside the supernodal factorisation with a
