@@ -49,25 +49,36 @@ std::string io::joinNames(const std::vector<std::string>& names) {
   return out;
 }
 
-// ---------------------------------------------------------------- PlyElement
+namespace {
 
-bool PlyElement::hasProperty(const std::string& propertyName) const {
-  for (const PlyProperty& p : properties) {
-    if (p.name == propertyName) return true;
+// The item of `items` (properties or elements, const or not) named `name`, or nullptr.
+template <typename Items>
+auto findNamed(Items& items, const std::string& name) -> decltype(items.data()) {
+  for (auto& item : items) {
+    if (item.name == name) return &item;
   }
-  return false;
+  return nullptr;
 }
 
-std::vector<std::string> PlyElement::getPropertyNames() const {
+template <typename T>
+std::vector<std::string> namesOf(const std::vector<T>& items) {
   std::vector<std::string> names;
-  for (const PlyProperty& p : properties) names.push_back(p.name);
+  for (const T& item : items) names.push_back(item.name);
   return names;
 }
 
+} // namespace
+
+// ---------------------------------------------------------------- PlyElement
+
+bool PlyElement::hasProperty(const std::string& propertyName) const {
+  return findNamed(properties, propertyName) != nullptr;
+}
+
+std::vector<std::string> PlyElement::getPropertyNames() const { return namesOf(properties); }
+
 const PlyProperty& PlyElement::getPropertyRecord(const std::string& propertyName) const {
-  for (const PlyProperty& p : properties) {
-    if (p.name == propertyName) return p;
-  }
+  if (const PlyProperty* p = findNamed(properties, propertyName)) return *p;
   throw std::runtime_error("PLY element '" + name + "' has no property '" + propertyName +
                            "' (its properties: " + io::joinNames(getPropertyNames()) + ")");
 }
@@ -102,9 +113,7 @@ PlyProperty& PlyElement::propertyToWrite(const std::string& propertyName, size_t
                              io::countOf(nRecords, "value", "values") + " for " +
                              io::countOf(count, "record", "records"));
   }
-  for (PlyProperty& p : properties) {
-    if (p.name == propertyName) return p;
-  }
+  if (PlyProperty* p = findNamed(properties, propertyName)) return *p;
   properties.emplace_back();
   properties.back().name = propertyName;
   return properties.back();
@@ -118,23 +127,12 @@ PlyData::PlyData(const std::string& filename) {
 
 PlyData::PlyData(std::istream& in) { io::readPlyData(io::readWholeStream(in, "ply"), "<stream>", *this); }
 
-bool PlyData::hasElement(const std::string& name) const {
-  for (const PlyElement& e : elements) {
-    if (e.name == name) return true;
-  }
-  return false;
-}
+bool PlyData::hasElement(const std::string& name) const { return findNamed(elements, name) != nullptr; }
 
-std::vector<std::string> PlyData::getElementNames() const {
-  std::vector<std::string> names;
-  for (const PlyElement& e : elements) names.push_back(e.name);
-  return names;
-}
+std::vector<std::string> PlyData::getElementNames() const { return namesOf(elements); }
 
 const PlyElement& PlyData::getElement(const std::string& name) const {
-  for (const PlyElement& e : elements) {
-    if (e.name == name) return e;
-  }
+  if (const PlyElement* e = findNamed(elements, name)) return *e;
   throw std::runtime_error("the PLY data has no element '" + name + "' (its elements: " +
                            io::joinNames(getElementNames()) + ")");
 }
