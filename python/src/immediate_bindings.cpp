@@ -41,43 +41,30 @@ const char* elementName<Halfedge>() { return "halfedge"; }
 template <>
 const char* elementName<Corner>() { return "corner"; }
 
-template <typename E>
-size_t elementCount(SurfaceMesh& mesh);
-template <>
-size_t elementCount<Vertex>(SurfaceMesh& mesh) { return mesh.nVertices(); }
-template <>
-size_t elementCount<Edge>(SurfaceMesh& mesh) { return mesh.nEdges(); }
-template <>
-size_t elementCount<Face>(SurfaceMesh& mesh) { return mesh.nFaces(); }
-template <>
-size_t elementCount<Halfedge>(SurfaceMesh& mesh) { return mesh.nHalfedges(); }
-template <>
-size_t elementCount<Corner>(SurfaceMesh& mesh) { return mesh.nCorners(); }
-
-// The element of index k in the mesh's index order (Python meshes are compressed: the k-th slot,
-// except for the corners of a manifold mesh with boundary).
-template <typename E>
-E elementAt(MeshHandle& handle, size_t k);
-template <>
-Vertex elementAt<Vertex>(MeshHandle& handle, size_t k) { return handle.mesh->vertex(k); }
-template <>
-Edge elementAt<Edge>(MeshHandle& handle, size_t k) { return handle.mesh->edge(k); }
-template <>
-Face elementAt<Face>(MeshHandle& handle, size_t k) { return handle.mesh->face(k); }
-template <>
-Halfedge elementAt<Halfedge>(MeshHandle& handle, size_t k) { return handle.mesh->halfedge(k); }
-template <>
-Corner elementAt<Corner>(MeshHandle& handle, size_t k) {
+// The raw slot of the k-th corner (a manifold mesh with boundary interleaves its corner slots with
+// the exterior halfedges'), built on first use; callers hold the GIL.
+const std::vector<size_t>& cornerSlots(MeshHandle& handle) {
   if (handle.cornerSlots.empty() && handle.mesh->nCorners() > 0) {
     handle.cornerSlots.reserve(handle.mesh->nCorners());
     for (Corner c : handle.mesh->corners()) handle.cornerSlots.push_back(c.getIndex());
   }
-  return handle.mesh->corner(handle.cornerSlots[k]);
+  return handle.cornerSlots;
+}
+
+// The element of index k in the mesh's index order: Python meshes are compressed, so the k-th slot,
+// except for corners (`slots` = cornerSlots(), read without the GIL).
+template <typename E>
+E elementAt(SurfaceMesh* mesh, const std::vector<size_t>* slots, size_t k) {
+  if constexpr (std::is_same<E, Corner>::value) {
+    return mesh->corner((*slots)[k]);
+  } else {
+    return E(mesh, k);
+  }
 }
 
 template <typename E>
 size_t checkedIndex(const char* method, MeshHandle& handle, long long k) {
-  const size_t n = elementCount<E>(*handle.mesh);
+  const size_t n = nElements<E>(handle.mesh.get());
   if (k < 0 || static_cast<unsigned long long>(k) >= n) {
     throw py::index_error(std::string(method) + ": " + elementName<E>() + " index " + std::to_string(k) +
                           " is out of range (the mesh has " + std::to_string(n) + " " + elementName<E>() +
@@ -106,13 +93,15 @@ void store(double* out, const Vector3& x) {
 template <typename E, typename G, typename R>
 py::object evaluate(const char* method, GeometryHandle& handle, G& geometry, R (G::*f)(E) const, py::object index) {
   MeshHandle& mesh = *handle.mesh;
+  const std::vector<size_t>* slots = std::is_same<E, Corner>::value ? &cornerSlots(mesh) : nullptr;
+  auto element = [&](size_t k) { return elementAt<E>(mesh.mesh.get(), slots, k); };
   if (py::isinstance<py::bool_>(index)) {
     throw py::type_error(std::string(method) + ": expected an integer index or an integer array, got bool");
   }
   if (py::isinstance<py::int_>(index) || (py::hasattr(index, "__index__") && !py::isinstance<py::array>(index))) {
     long long k = py::int_(index.attr("__index__")()).cast<long long>();
     size_t i = checkedIndex<E>(method, mesh, k);
-    return scalarResult((geometry.*f)(elementAt<E>(mesh, i)));
+    return scalarResult((geometry.*f)(element(i)));
   }
   py::array array = py::module_::import("numpy").attr("asarray")(index);
   const char kind = array.dtype().kind();
@@ -128,7 +117,6 @@ py::object evaluate(const char* method, GeometryHandle& handle, G& geometry, R (
   const py::ssize_t n = ks.shape(0);
   std::vector<size_t> indices(n);
   for (py::ssize_t j = 0; j < n; j++) indices[j] = checkedIndex<E>(method, mesh, ks.at(j));
-  if (std::is_same<E, Corner>::value && n > 0) elementAt<E>(mesh, indices[0]); // build the corner order first
   constexpr int width = valueWidth(static_cast<std::decay_t<R>*>(nullptr));
   std::vector<py::ssize_t> shape = {n};
   if (width > 1) shape.push_back(width);
@@ -136,7 +124,7 @@ py::object evaluate(const char* method, GeometryHandle& handle, G& geometry, R (
   double* data = out.mutable_data();
   {
     py::gil_scoped_release release;
-    for (py::ssize_t j = 0; j < n; j++) store(data + j * width, (geometry.*f)(elementAt<E>(mesh, indices[j])));
+    for (py::ssize_t j = 0; j < n; j++) store(data + j * width, (geometry.*f)(element(indices[j])));
   }
   return std::move(out);
 }

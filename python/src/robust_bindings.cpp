@@ -1,13 +1,12 @@
 // meshq._meshq._tufted_laplacian: buildTuftedLaplacian (geometrycentral/surface/tufted_laplacian.h)
-// on a VertexPositionGeometry, as two scipy.sparse.csc_matrix that own copies of the arrays (the
-// matrices are not cached on the geometry). The Python face, meshq.robust_laplacian, is in
-// python/meshq/__init__.py.
+// on a VertexPositionGeometry, as two scipy.sparse.csc_matrix over the computed matrices' own arrays
+// (the matrices are not cached on the geometry: each is moved into the capsule its arrays share).
+// The Python face, meshq.robust_laplacian, is in python/meshq/__init__.py.
 
 #include "bindings.h"
 
 #include "geometrycentral/surface/tufted_laplacian.h"
 
-#include <cstring>
 #include <tuple>
 
 namespace meshq {
@@ -15,19 +14,17 @@ namespace python {
 
 namespace {
 
-// A csc_matrix owning float64 data and int32 index arrays copied from the compressed matrix.
-py::object ownedCscMatrix(Eigen::SparseMatrix<double>& matrix) {
-  if (!matrix.isCompressed()) matrix.makeCompressed();
-  const py::ssize_t nnz = matrix.nonZeros(), nOuter = matrix.outerSize() + 1;
-  py::array_t<double> values(nnz);
-  py::array_t<int32_t> indices(nnz), indptr(nOuter);
-  if (nnz > 0) {
-    std::memcpy(values.mutable_data(), matrix.valuePtr(), sizeof(double) * size_t(nnz));
-    std::memcpy(indices.mutable_data(), matrix.innerIndexPtr(), sizeof(int32_t) * size_t(nnz));
-  }
-  std::memcpy(indptr.mutable_data(), matrix.outerIndexPtr(), sizeof(int32_t) * size_t(nOuter));
+// A csc_matrix over the arrays of `matrix`, which is moved into the capsule that owns them.
+py::object cscMatrixTaking(Eigen::SparseMatrix<double>& matrix) {
+  matrix.makeCompressed();
+  auto* held = new Eigen::SparseMatrix<double>(std::move(matrix));
+  py::capsule owner(held, [](void* p) { delete static_cast<Eigen::SparseMatrix<double>*>(p); });
+  const py::ssize_t nnz = held->nonZeros(), nOuter = held->outerSize() + 1;
+  py::array values(py::dtype::of<double>(), {nnz}, {py::ssize_t(sizeof(double))}, held->valuePtr(), owner);
+  py::array indices(py::dtype::of<int32_t>(), {nnz}, {py::ssize_t(sizeof(int32_t))}, held->innerIndexPtr(), owner);
+  py::array indptr(py::dtype::of<int32_t>(), {nOuter}, {py::ssize_t(sizeof(int32_t))}, held->outerIndexPtr(), owner);
   static py::object csc = py::module_::import("scipy.sparse").attr("csc_matrix");
-  return csc(py::make_tuple(values, indices, indptr), py::arg("shape") = py::make_tuple(matrix.rows(), matrix.cols()),
+  return csc(py::make_tuple(values, indices, indptr), py::arg("shape") = py::make_tuple(held->rows(), held->cols()),
              py::arg("copy") = false);
 }
 
@@ -45,7 +42,7 @@ void bindRobustOperators(py::module_& m) {
           std::tie(L, M) =
               gcs::buildTuftedLaplacian(*geometry->mesh->mesh, *geometry->embedded, relativeMollificationFactor);
         }
-        return py::make_tuple(ownedCscMatrix(L), ownedCscMatrix(M));
+        return py::make_tuple(cscMatrixTaking(L), cscMatrixTaking(M));
       },
       py::arg("geometry"), py::arg("relative_mollification_factor"),
       "(L, M) of buildTuftedLaplacian: the tufted Laplacian and lumped mass (Sharp & Crane 2020), both\n"
