@@ -209,8 +209,8 @@ std::vector<Vector<T>> subspaceIteration(const std::string& who, SparseMatrix<T>
     H = (0.5 * (H + H.adjoint())).eval();
     Eigen::SelfAdjointEigenSolver<DenseMatrix<T>> ritz(H);
     if (ritz.info() != Eigen::Success) throw std::runtime_error(who + ": Rayleigh–Ritz eigensolver failed");
-    tallTimesSmall(Y, DenseMatrix<T>(ritz.eigenvectors()), X);
-    tallTimesSmall(MY, DenseMatrix<T>(ritz.eigenvectors()), MX);
+    tallTimesSmall(Y, ritz.eigenvectors(), X);
+    tallTimesSmall(MY, ritz.eigenvectors(), MX);
   }
   std::vector<Vector<T>> out(k);
   for (size_t j = 0; j < k; j++) out[j] = X.col(j);
