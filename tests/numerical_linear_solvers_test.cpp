@@ -462,6 +462,9 @@ TEST(LinearSolvers, BadMatricesThrow) {
     expectThrowWith([&] { smallestKEigenvectorsPositiveDefinite(good, M, 1000); }, "kEigenvalues = 1000");
     expectThrowWith([&] { smallestKEigenvectorsPositiveDefinite(good, nonSquare, 2); }, "same size");
     expectThrowWith([&] { smallestEigenvectorPositiveDefinite(indefinite, M); }, "not positive definite");
+    SparseMatrix<double> nonSymmetricM = nonSymmetric;
+    expectThrowWith([&] { smallestKEigenvectorsPositiveDefinite(good, nonSymmetricM, 2); },
+                    "mass matrix: checkHermitian");
     expectThrowWith([&] { smallestEigenvectorSquare(singularL, M); }, "singular");
     expectThrowWith([&] { largestEigenvector(good, indefinite); }, "not positive definite");
     expectThrowWith([&] { eigenvectorResidual(good, M, shortB); }, "vector has length 3");

@@ -6,8 +6,9 @@
 // 2011, §5.2): X ← E⁻¹ M X solved for all k columns at once, M-orthonormalised, then rotated to the
 // Ritz vectors of the k×k problem Xᴴ E X. The orthonormalisation is Cholesky QR applied twice
 // (CholeskyQR2: Y. Yamamoto et al., "Roundoff error analysis of the CholeskyQR2 algorithm", ETNA 44,
-// 2015), which reads the tall blocks a few times instead of k² times, with the columns scaled to
-// unit M-norm first so that the very different eigenvalue scales of the columns do not matter;
+// 2015; the second pass only when the first one's κ calls for it), which reads the tall blocks a
+// few times instead of k² times, with the columns scaled to unit M-norm first so that the very
+// different eigenvalue scales of the columns do not matter;
 // blocks whose columns are too close to dependent for it (the first step from the random start)
 // fall back to modified Gram–Schmidt in two passes. Column j converges at the rate λ_j / λ_{k+1} per step, at least
 // as fast as the one-vector-at-a-time deflated iteration, and one block solve costs much less than k
@@ -15,7 +16,10 @@
 
 #include "geometrycentral/numerical/linear_solvers.h"
 
+#include "geometrycentral/numerical/linear_algebra_utilities.h"
+
 #include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
 
 #include <algorithm>
 #include <cmath>
@@ -88,56 +92,89 @@ void massNormalize(const std::string& who, Vector<T>& x, const SparseMatrix<T>& 
 // in a fixed order (the result does not depend on the thread count) while the block is in cache.
 constexpr Eigen::Index kRowBlock = 2048;
 
-// Aᴴ B for tall A and B of the same height.
+// Aᴴ B for tall A and B of the same height: per row block and column of B, one matrix–vector
+// product (vectorised, never threaded by Eigen).
 template <typename T>
 DenseMatrix<T> tallInnerProducts(const DenseMatrix<T>& A, const DenseMatrix<T>& B) {
   DenseMatrix<T> G = DenseMatrix<T>::Zero(A.cols(), B.cols());
   for (Eigen::Index r = 0; r < A.rows(); r += kRowBlock) {
     const Eigen::Index h = std::min(kRowBlock, A.rows() - r);
-    G.noalias() += A.middleRows(r, h).adjoint().lazyProduct(B.middleRows(r, h));
+    for (Eigen::Index j = 0; j < B.cols(); j++) {
+      G.col(j).noalias() += A.middleRows(r, h).adjoint() * B.col(j).segment(r, h);
+    }
   }
   return G;
 }
 
-// out = A S for tall A and a small square S (out keeps its storage when it has A's shape).
+// out = A S for tall A and a small square S (out keeps its storage when it has A's shape): per row
+// block and column of S, one matrix–vector product.
 template <typename T>
 void tallTimesSmall(const DenseMatrix<T>& A, const DenseMatrix<T>& S, DenseMatrix<T>& out) {
   out.resize(A.rows(), S.cols());
   for (Eigen::Index r = 0; r < A.rows(); r += kRowBlock) {
     const Eigen::Index h = std::min(kRowBlock, A.rows() - r);
-    out.middleRows(r, h).noalias() = A.middleRows(r, h).lazyProduct(S);
+    for (Eigen::Index j = 0; j < S.cols(); j++) {
+      out.col(j).segment(r, h).noalias() = A.middleRows(r, h) * S.col(j);
+    }
   }
 }
 
-// One Cholesky QR pass: with D = diag(G)^(-1/2) for G = Yᴴ M Y and D G D = Uᴴ U (U upper
-// triangular), Y ← Y D U⁻¹ is M-orthonormal up to rounding of order ε κ(Y D)². Returns false and
-// leaves Y and MY as they were when G has a non-positive or non-finite diagonal, or when U's smallest
-// pivot is below 1e-6 (κ(Y D) above ~1e6: two passes would not reach working precision).
+// One Cholesky QR pass, computed but not applied: with D = diag(G)^(-1/2) for G = Yᴴ M Y and
+// D G D = Uᴴ U (U upper triangular), Y · transform for transform = D U⁻¹ is M-orthonormal up to
+// rounding of order ε κ(U)², κ(U) = κ(Y D). Returns κ(U) (from its singular values), or 0 when G
+// has a non-positive or non-finite diagonal or U's smallest pivot is below 1e-6 (κ above ~1e6: two
+// passes would not reach working precision).
 template <typename T>
-bool choleskyQrPass(DenseMatrix<T>& Y, DenseMatrix<T>& MY, DenseMatrix<T>& scratch) {
+double choleskyQrTransform(const DenseMatrix<T>& Y, const DenseMatrix<T>& MY, DenseMatrix<T>& transform) {
   const Eigen::Index k = Y.cols();
   DenseMatrix<T> G = tallInnerProducts(Y, MY);
   Vector<T> d(k);
   for (Eigen::Index j = 0; j < k; j++) {
     const double g = std::real(static_cast<std::complex<double>>(G(j, j)));
-    if (!(g > 0) || !std::isfinite(g)) return false;
+    if (!(g > 0) || !std::isfinite(g)) return 0;
     d(j) = static_cast<T>(1 / std::sqrt(g));
   }
   G = d.asDiagonal() * G * d.asDiagonal();
   G = (0.5 * (G + G.adjoint())).eval();
   Eigen::LLT<DenseMatrix<T>> cholesky(G);
-  if (cholesky.info() != Eigen::Success) return false;
+  if (cholesky.info() != Eigen::Success) return 0;
   DenseMatrix<T> U = cholesky.matrixU();
   for (Eigen::Index j = 0; j < k; j++) {
-    if (!(std::abs(U(j, j)) >= 1e-6)) return false;
+    if (!(std::abs(U(j, j)) >= 1e-6)) return 0;
   }
-  const DenseMatrix<T> transform = d.asDiagonal() * U.template triangularView<Eigen::Upper>().solve(
-                                                         DenseMatrix<T>::Identity(k, k));
-  tallTimesSmall(Y, transform, scratch);
+  const auto sigma = Eigen::JacobiSVD<DenseMatrix<T>>(U).singularValues();
+  transform = d.asDiagonal() * U.template triangularView<Eigen::Upper>().solve(DenseMatrix<T>::Identity(k, k));
+  return static_cast<double>(sigma(0) / sigma(k - 1));
+}
+
+// Y ← Y S and MY ← MY S.
+template <typename T>
+void transformBlocks(DenseMatrix<T>& Y, DenseMatrix<T>& MY, const DenseMatrix<T>& S, DenseMatrix<T>& scratch) {
+  tallTimesSmall(Y, S, scratch);
   Y.swap(scratch);
-  tallTimesSmall(MY, transform, scratch);
+  tallTimesSmall(MY, S, scratch);
   MY.swap(scratch);
-  return true;
+}
+
+// A Cholesky QR pass whose κ(U) is at most this leaves Y M-orthonormal to ~κ² ε ≈ 1e-14; a second
+// pass (CholeskyQR2) is made only above it. In the subspace iteration, Y = E⁻¹ M X of M-orthonormal
+// Ritz vectors X is nearly M-orthogonal once the columns have converged in direction, so most steps
+// need one pass.
+constexpr double kOnePassCondition = 8;
+
+// The orthonormalising transform of Y, as few tall products as it takes: on return Y · pending is
+// M-orthonormal, with the first of two Cholesky QR passes applied to Y and MY when one pass is not
+// enough (applied · pending is then the transform of the Y given). Returns false when the columns
+// are too close to dependent for Cholesky QR (Y and MY as given, or after the first pass).
+template <typename T>
+bool orthonormalizingTransform(DenseMatrix<T>& Y, DenseMatrix<T>& MY, DenseMatrix<T>& applied,
+                               DenseMatrix<T>& pending, DenseMatrix<T>& scratch) {
+  applied = DenseMatrix<T>::Identity(Y.cols(), Y.cols());
+  const double condition = choleskyQrTransform(Y, MY, pending);
+  if (!(condition > kOnePassCondition)) return condition > 0;
+  transformBlocks(Y, MY, pending, scratch);
+  applied = pending;
+  return choleskyQrTransform(Y, MY, pending) > 0;
 }
 
 // Makes the columns of Y M-orthonormal in place by modified Gram–Schmidt, keeping MY = M Y. A
@@ -170,13 +207,17 @@ void gramSchmidt(const std::string& who, DenseMatrix<T>& Y, DenseMatrix<T>& MY, 
   }
 }
 
-// Makes the columns of Y M-orthonormal in place, keeping MY = M Y: two Cholesky QR passes, or
+// Makes the columns of Y M-orthonormal in place, keeping MY = M Y: one or two Cholesky QR passes, or
 // Gram–Schmidt where the columns are too close to dependent for them.
 template <typename T>
 void massOrthonormalize(const std::string& who, DenseMatrix<T>& Y, DenseMatrix<T>& MY, const SparseMatrix<T>& M,
                         DenseMatrix<T>& scratch) {
-  if (choleskyQrPass(Y, MY, scratch) && choleskyQrPass(Y, MY, scratch)) return;
-  gramSchmidt(who, Y, MY, M);
+  DenseMatrix<T> applied, pending;
+  if (orthonormalizingTransform(Y, MY, applied, pending, scratch)) {
+    transformBlocks(Y, MY, pending, scratch);
+  } else {
+    gramSchmidt(who, Y, MY, M);
+  }
 }
 
 // The block iteration shared by the fixed-count and the tolerance variants: runs steps until
@@ -191,26 +232,44 @@ std::vector<Vector<T>> subspaceIteration(const std::string& who, SparseMatrix<T>
                            std::to_string(N));
   }
   PositiveDefiniteSolver<T> solver(E);
+  try {
+    checkHermitian(M);
+  } catch (const std::logic_error& e) {
+    throw std::logic_error(who + ": mass matrix: " + e.what());
+  }
 
-  // The N×k blocks are allocated once; the small products are coefficient-wise (lazyProduct) over
-  // row blocks: Eigen's blocked GEMM would run on OpenMP threads, whose sums depend on the thread
-  // count, and costs more than it saves at k ≤ ~50.
+  // The N×k blocks are allocated once; the small products are matrix–vector products over row
+  // blocks: Eigen's blocked GEMM would run on OpenMP threads, whose sums depend on the thread count,
+  // and costs more than it saves at k ≤ ~50. Each step: Y = E⁻¹ M X; H = Yᴴ E Y taken as Yᴴ (M X),
+  // the right-hand side just solved (K. J. Bathe, E. L. Wilson, "Solution methods for eigenvalue
+  // problems in structural mechanics", IJNME 6, 1973: no product with E); the transform T that makes
+  // Y M-orthonormal; the Ritz rotation V of Tᴴ H T; then X = Y T V and M X = (M Y) T V, in one tall
+  // product each.
   DenseMatrix<T> X = randomStart<T>(N, k);
-  DenseMatrix<T> MX(N, k), Y(N, k), MY(N, k), EY(N, k), scratch(N, k);
+  DenseMatrix<T> MX(N, k), Y(N, k), MY(N, k), scratch(N, k);
+  DenseMatrix<T> applied, pending;
   MX.noalias() = M * X;
   massOrthonormalize(who, X, MX, M, scratch);
   for (size_t step = 0; !done(X, step); step++) {
     solver.solve(Y, MX);
+    const DenseMatrix<T> K = tallInnerProducts(Y, MX);
     MY.noalias() = M * Y;
-    massOrthonormalize(who, Y, MY, M, scratch);
-    // Rayleigh–Ritz: H = Yᴴ E Y (Hermitian up to rounding), H = V Λ Vᴴ, X = Y V.
-    EY.noalias() = E * Y;
-    DenseMatrix<T> H = tallInnerProducts(Y, EY);
+    DenseMatrix<T> H;
+    if (orthonormalizingTransform(Y, MY, applied, pending, scratch)) {
+      const DenseMatrix<T> transform = applied * pending;
+      H = transform.adjoint() * K * transform;
+    } else { // Gram–Schmidt's replaced columns have no transform: E Y directly
+      gramSchmidt(who, Y, MY, M);
+      pending = DenseMatrix<T>::Identity(k, k);
+      scratch.noalias() = E * Y;
+      H = tallInnerProducts(Y, scratch);
+    }
     H = (0.5 * (H + H.adjoint())).eval();
     Eigen::SelfAdjointEigenSolver<DenseMatrix<T>> ritz(H);
     if (ritz.info() != Eigen::Success) throw std::runtime_error(who + ": Rayleigh–Ritz eigensolver failed");
-    tallTimesSmall(Y, ritz.eigenvectors(), X);
-    tallTimesSmall(MY, ritz.eigenvectors(), MX);
+    const DenseMatrix<T> rotation = pending * ritz.eigenvectors();
+    tallTimesSmall(Y, rotation, X);
+    tallTimesSmall(MY, rotation, MX);
   }
   std::vector<Vector<T>> out(k);
   for (size_t j = 0; j < k; j++) out[j] = X.col(j);
