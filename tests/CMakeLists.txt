@@ -26,6 +26,11 @@ if(TARGET meshq_cli)
 endif()
 gtest_discover_tests(meshq_tests DISCOVERY_TIMEOUT 60)
 
+# The C++ side of python/tests/test_memory.py (the memory every quantity adds).
+add_executable(meshq_memory_probe ${CMAKE_CURRENT_SOURCE_DIR}/tools/memory_probe.cpp)
+target_link_libraries(meshq_memory_probe PRIVATE meshq)
+meshq_target_warnings(meshq_memory_probe)
+
 # The installed package works for a separate CMake project (find_package(meshq) + meshq::meshq).
 # Not in sanitizer builds: an instrumented library cannot link into the plain consumer project.
 if(NOT MESHQ_SANITIZE)
