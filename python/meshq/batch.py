@@ -27,11 +27,15 @@ import argparse
 import csv
 import glob
 import hashlib
+import importlib
 import io
+import itertools
 import json
 import logging
 import os
+import re
 import signal
+import stat
 import sys
 import threading
 import time
@@ -387,11 +391,12 @@ def process_mesh(task):
 
     task: {"input", "output" (absolute .npz path), "relative_output", "options", "options_hash",
     "run_dir", "run_id", "timeout", "previous" (the manifest row of an earlier run, or None), "index",
-    "attempt"}. Never raises for a bad input: the row's status and message say what happened. It
-    leaves a start marker in run_dir (how run() tells a worker that died running this mesh from
-    one that died before starting it). A mesh running past task["timeout"] seconds makes the
-    worker write a timeout marker in run_dir and exit; run() (or process_mesh itself, when a
-    scheduler retries the task) reports `timeout` from the marker.
+    "attempt"}. Never raises for a bad input: the row's status and message say what happened. A
+    start marker in run_dir exists while the mesh runs (created first, removed when the row is
+    made): one left behind tells run() that a worker died running this mesh, its absence that the
+    worker died before or after it. A mesh running past task["timeout"] seconds makes the worker
+    write a timeout marker in run_dir and exit; run() (or process_mesh itself, when a scheduler
+    retries the task) reports `timeout` from the marker.
     """
     path = task["input"]
     row = dict.fromkeys(MANIFEST_COLUMNS, "")
@@ -419,9 +424,40 @@ def process_mesh(task):
     finally:
         if watchdog is not None:
             watchdog.cancel()
+        os.unlink(started)
     if not row["resumed"]:
         row["time_total"] = time.perf_counter() - start
     return row
+
+
+def process_group(tasks):
+    """One Dask task of the batch: process_mesh of each task in turn; returns their rows in that order.
+
+    run() sends small meshes in groups (_groups) so that Dask's fixed cost per task (a few ms of
+    scheduler, worker and client time) is paid once per group. An exception that escapes
+    process_mesh (an internal error, not a bad input) becomes that mesh's `error` row, so the
+    group's other meshes keep theirs.
+    """
+    rows = []
+    for task in tasks:
+        try:
+            rows.append(process_mesh(task))
+        except Exception as error:  # noqa: BLE001 (a bug must cost one row, not the group's)
+            rows.append(_lost_row(task, "error", f"internal error: {type(error).__name__}: {error}"))
+    return rows
+
+
+def _preimport():
+    """Imports the SciPy modules the tasks use (run() has each local worker do it while the cluster starts,
+    instead of in its first task)."""
+    for name in ("scipy.linalg", "scipy.sparse.csgraph", "scipy.sparse.linalg"):
+        importlib.import_module(name)
+
+
+def dask_setup(worker):
+    """Dask's preload hook, for workers started by hand (`dask worker --preload meshq.batch`): meshq,
+    NumPy and SciPy are imported while the worker starts, instead of in its first task."""
+    _preimport()
 
 
 def _process(task, row):
@@ -523,19 +559,23 @@ def _write_manifest(out, rows):
 
 class _Progress:
     """A text progress line on a stream (default: sys.stderr): done / failed (a status other than ok) /
-    remaining, the time so far and an estimate of the time left (the mean time per mesh so far times
-    the meshes left). Redrawn in place (carriage return) on a terminal, at most once per 0.2 s;
-    elsewhere one line per `every` seconds, and a last one when all are done."""
+    remaining, the time so far and an estimate of the time left: the time so far times the estimated
+    cost left over the cost done (costs: _cost_estimate, summed; the meshes run largest first, so a
+    count of meshes would promise too much too early). Redrawn in place (carriage return) on a
+    terminal, at most once per 0.2 s; elsewhere one line per `every` seconds, and a last one when
+    all are done."""
 
-    def __init__(self, total, stream=None, every=10.0):
+    def __init__(self, total, total_cost, stream=None, every=10.0):
         stream = sys.stderr if stream is None else stream
         self.total, self.stream, self.done, self.failed = total, stream, 0, 0
+        self.total_cost, self.done_cost = total_cost, 0.0
         self.start = self.last = time.monotonic()
         self.tty = hasattr(stream, "isatty") and stream.isatty()
         self.every = 0.2 if self.tty else every
 
-    def update(self, status):
+    def update(self, status, cost):
         self.done += 1
+        self.done_cost += cost
         self.failed += status != "ok"
         now = time.monotonic()
         if now - self.last >= self.every or self.done == self.total:
@@ -545,7 +585,10 @@ class _Progress:
     def draw(self, final=False):
         elapsed = time.monotonic() - self.start
         left = self.total - self.done
-        eta = "?" if self.done == 0 else _duration(elapsed / self.done * left)
+        if self.done_cost > 0:
+            eta = _duration(elapsed * max(self.total_cost - self.done_cost, 0.0) / self.done_cost)
+        else:
+            eta = "?" if self.done < self.total else _duration(0)
         width = 30
         filled = width * self.done // max(self.total, 1)
         line = (f"[{'#' * filled}{'.' * (width - filled)}] {self.done}/{self.total} done, {self.failed} failed, "
@@ -557,6 +600,81 @@ class _Progress:
 def _duration(seconds):
     seconds = int(round(seconds))
     return f"{seconds // 3600}h{seconds // 60 % 60:02d}m" if seconds >= 3600 else f"{seconds // 60}m{seconds % 60:02d}s"
+
+
+# ---- Scheduling -----------------------------------------------------------------------------------------------------
+
+#: Bytes per face of the text formats whose header does not give the face count (OBJ, OFF, ASCII
+#: STL): measured on closed triangle meshes written with full double precision (an OBJ face line
+#: plus its half of a vertex line is 45-52 bytes; an ASCII STL facet about 260).
+_BYTES_PER_FACE = {".obj": 48.0, ".off": 48.0, ".stl": 260.0}
+_GROUP_MAX_COST = 50_000  # estimated faces: the largest group of small meshes (~0.5 s with a k = 16 spectrum)
+_GROUP_MAX_MESHES = 64    # and its most meshes (what a worker's death makes run again)
+_GROUP_SPLIT = 4          # a group holds at most 1 / (_GROUP_SPLIT x threads) of the estimated work left
+
+
+def _cost_estimate(path):
+    """The estimated face count of the mesh file at path (the scheduling order's and the groups' unit; 0
+    for what is not a regular file, e.g. a FIFO, which is never opened here).
+
+    PLY: the face element's count in the header (the first 4 KiB); binary STL: the facet count at
+    byte 80 when the file's size is 84 + 50 x that count; otherwise the file size divided by
+    _BYTES_PER_FACE of its extension (48 bytes for an unknown one). An unreadable file costs its
+    size / 48: the worker reports it. The work per mesh grows with its faces (the spectrum a little
+    faster, the fill of its sparse factor), so the order by this estimate is the order by cost.
+    """
+    try:
+        info = os.stat(path)
+    except OSError:
+        return 0.0
+    if not stat.S_ISREG(info.st_mode):
+        return 0.0
+    extension = os.path.splitext(path)[1].lower()
+    try:
+        if extension == ".ply":
+            with open(path, "rb") as stream:
+                header = stream.read(4096)
+            match = re.search(rb"^element\s+face\s+(\d+)", header, re.MULTILINE)
+            if match:
+                return float(match.group(1))
+        elif extension == ".stl" and info.st_size >= 84:
+            with open(path, "rb") as stream:
+                stream.seek(80)
+                count = int.from_bytes(stream.read(4), "little")
+            if info.st_size == 84 + 50 * count:
+                return float(count)
+    except OSError:
+        pass
+    return info.st_size / _BYTES_PER_FACE.get(extension, 48.0)
+
+
+def _groups(tasks, threads):
+    """The Dask tasks (lists of mesh tasks) of tasks, each with its task["cost"]: longest first.
+
+    Longest-processing-time-first order (Graham 1969): the meshes sorted by decreasing estimated
+    cost (ties by input order), so that the last meshes to run, while other workers may already
+    be idle, are the smallest. Consecutive meshes are grouped, guided self-scheduling style
+    (Polychronopoulos & Kuck 1987): a group closes once its cost reaches the estimated work left
+    (from its first mesh on) / (_GROUP_SPLIT x threads), at most _GROUP_MAX_COST, or once it holds
+    _GROUP_MAX_MESHES meshes; so large meshes travel alone, small ones in groups whose size
+    shrinks towards the end. The grouping changes only which process computes what, never a
+    result (each .npz depends on its input and the options alone).
+    """
+    ordered = sorted(tasks, key=lambda task: (-task["cost"], task["index"]))
+    left = sum(task["cost"] for task in ordered)
+    groups, group, cost, target = [], [], 0.0, 0.0
+    for task in ordered:
+        if not group:
+            target = min(_GROUP_MAX_COST, left / (_GROUP_SPLIT * max(threads, 1)))
+        group.append(task)
+        cost += task["cost"]
+        left -= task["cost"]
+        if cost >= target or len(group) >= _GROUP_MAX_MESHES:
+            groups.append(group)
+            group, cost = [], 0.0
+    if group:
+        groups.append(group)
+    return groups
 
 
 # ---- The batch ------------------------------------------------------------------------------------------------------
@@ -589,8 +707,8 @@ def _local_cluster(workers, memory_limit):
 
 
 def _deaths(task):
-    """How many workers died while they ran this input: the start markers process_mesh left (one per
-    attempt and process) for an input none of whose attempts returned."""
+    """How many workers died while they ran this input: the start markers process_mesh left behind (one per
+    attempt and process; process_mesh removes its marker when it returns)."""
     prefix = f"{task['index']}."
     return sum(1 for name in os.listdir(task["run_dir"]) if name.startswith(prefix) and ".started." in name)
 
@@ -645,9 +763,11 @@ def run(inputs, out, quantities=(), spectrum=0, manifold=False, list_files=(), s
         tasks.append({"input": path, "relative_output": relative + ".npz",
                       "output": os.path.join(out, relative + ".npz"),
                       "options": options, "options_hash": digest, "run_dir": run_dir, "run_id": run_id,
-                      "timeout": timeout, "previous": previous.get(path), "index": index, "attempt": 0})
+                      "timeout": timeout, "previous": previous.get(path), "index": index, "attempt": 0,
+                      "cost": _cost_estimate(path)})
+    costs = {task["input"]: task["cost"] for task in tasks}
     rows = {}
-    bar = _Progress(len(tasks)) if progress else None
+    bar = _Progress(len(tasks), sum(task["cost"] for task in tasks)) if progress else None
     cluster = None
     journal = open(journal_path, "a" if resume else "w")
     with dask.config.set(_local_cluster_config() if scheduler is None else {}):  # for this run only
@@ -658,46 +778,43 @@ def run(inputs, out, quantities=(), spectrum=0, manifold=False, list_files=(), s
             else:
                 client = Client(scheduler)
             with client:
-                window = 2 * max(1, sum(client.nthreads().values()))  # tasks in flight: two per worker thread
-                pending = list(reversed(tasks))
+                if cluster is not None:
+                    client.run(_preimport)
+                threads = max(1, sum(client.nthreads().values()))
+                pending = list(reversed(_groups(tasks, threads)))
+                window = 2 * threads  # groups in flight: two per worker thread, the next one already queued there
                 by_key = {}
                 completed = as_completed()
+                submissions = itertools.count()
 
-                def submit(task):
-                    key = f"meshq-batch-{run_id}-{task['index']}-{task['attempt']}"
-                    future = client.submit(process_mesh, task, key=key, pure=False)
-                    by_key[future.key] = task
+                def submit(group):
+                    key = f"meshq-batch-{run_id}-{next(submissions)}"
+                    future = client.submit(process_group, group, key=key, pure=False)
+                    by_key[future.key] = group
                     completed.add(future)
 
-                for _ in range(min(window, len(pending))):
-                    submit(pending.pop())
-                for future in completed:
-                    task = by_key.pop(future.key)
-                    try:
-                        row = future.result()
-                    except KilledWorker:
-                        row = None
-                        deaths = _deaths(task)
-                        if _timed_out(task):
-                            row = _lost_row(task, "timeout", f"stopped after {task['timeout']:g} s (--timeout)")
-                        elif deaths > retries:
-                            row = _lost_row(task, "crashed", f"the worker process died {deaths} times while processing "
-                                                             "this mesh (a crash or an out-of-memory kill)")
-                        else:  # retried: its worker died while it ran (deaths <= retries) or before it started
-                            task = dict(task, attempt=task["attempt"] + 1)
-                            submit(task)
-                    except Exception as error:  # a failure outside process_mesh's handling: the input keeps its row
-                        row = _lost_row(task, "error", f"internal error: {type(error).__name__}: {error}")
-                    future.release()
-                    if row is None:
-                        continue
-                    rows[task["input"]] = row
-                    journal.write(json.dumps(row) + "\n")
-                    journal.flush()
-                    if bar:
-                        bar.update(row["status"])
-                    if pending:
+                def refill():
+                    while pending and len(by_key) < window:
                         submit(pending.pop())
+
+                refill()
+                for future in completed:
+                    group = by_key.pop(future.key)
+                    try:
+                        finished = future.result()
+                    except KilledWorker:
+                        finished = _after_a_death(group, retries, submit)
+                    except Exception as error:  # a failure outside process_mesh's handling: the inputs keep rows
+                        finished = [_lost_row(task, "error", f"internal error: {type(error).__name__}: {error}")
+                                    for task in group]
+                    future.release()
+                    for row in finished:
+                        rows[row["input"]] = row
+                        journal.write(json.dumps(row) + "\n")
+                        if bar:
+                            bar.update(row["status"], costs[row["input"]])
+                    journal.flush()
+                    refill()
         finally:
             journal.close()
             if cluster is not None:
@@ -707,6 +824,32 @@ def run(inputs, out, quantities=(), spectrum=0, manifold=False, list_files=(), s
     _write_manifest(out, ordered)
     os.unlink(journal_path)
     return ordered
+
+
+def _after_a_death(group, retries, submit):
+    """The rows of a group whose worker died (KilledWorker), after submitting again what is retried.
+
+    A mesh with a timeout marker is `timeout`; one that has been running when its worker died
+    (start markers left, _deaths) more than `retries` times is `crashed`. The others are run
+    again: each mesh with a death on its record alone (so that a mesh that kills its worker takes
+    no other mesh with it), the rest (not started, or finished before the death: their rows died
+    with the worker) together, every one with its attempt counted up.
+    """
+    rows, alone, together = [], [], []
+    for task in group:
+        deaths = _deaths(task)
+        if _timed_out(task):
+            rows.append(_lost_row(task, "timeout", f"stopped after {task['timeout']:g} s (--timeout)"))
+        elif deaths > retries:
+            rows.append(_lost_row(task, "crashed", f"the worker process died {deaths} times while processing "
+                                                   "this mesh (a crash or an out-of-memory kill)"))
+        else:
+            (alone if deaths else together).append(dict(task, attempt=task["attempt"] + 1))
+    for task in alone:
+        submit([task])
+    if together:
+        submit(together)
+    return rows
 
 
 def _timed_out(task):

@@ -347,3 +347,88 @@ def test_resume_after_a_killed_run_does_only_what_was_missing(slow_dataset, tmp_
         _, geometry = meshq.read(root / f"t{i:02d}.obj")
         stored = batch.load(out / f"t{i:02d}.obj.npz")
         assert as_bytes(stored["vertexMeanCurvatures"]) == as_bytes(geometry.vertex_mean_curvatures)
+
+
+def binary_ply(vertices, faces):
+    header = (f"ply\nformat binary_little_endian 1.0\nelement vertex {len(vertices)}\nproperty double x\n"
+              f"property double y\nproperty double z\nelement face {len(faces)}\n"
+              "property list uchar int vertex_indices\nend_header\n").encode()
+    body = np.asarray(vertices, "<f8").tobytes() + b"".join(
+        np.uint8(len(f)).tobytes() + np.asarray(f, "<i4").tobytes() for f in faces)
+    return header + body
+
+
+def test_cost_estimates_from_headers_and_sizes(tmp_path):
+    """Face counts from a PLY header and a binary STL's count, sizes / bytes per face otherwise, 0 for what
+    is not a regular file (a FIFO is not opened: this would hang)."""
+    vertices, faces = torus(20, 10)
+    (tmp_path / "t.ply").write_bytes(binary_ply(vertices, faces))
+    assert batch._cost_estimate(str(tmp_path / "t.ply")) == len(faces)
+    triangles = np.asarray(vertices, "<f4")[np.asarray(faces)]
+    stl = bytes(80) + np.uint32(len(faces)).tobytes() + b"".join(
+        bytes(12) + t.tobytes() + bytes(2) for t in triangles)
+    (tmp_path / "t.stl").write_bytes(stl)
+    assert batch._cost_estimate(str(tmp_path / "t.stl")) == len(faces)
+    write_obj(tmp_path / "t.obj", vertices, faces)
+    estimate = batch._cost_estimate(str(tmp_path / "t.obj"))
+    assert estimate == (tmp_path / "t.obj").stat().st_size / 48.0
+    assert 0.7 * len(faces) < estimate < 1.5 * len(faces)  # a %.17g OBJ of a closed mesh: ~48 bytes per face
+    os.mkfifo(tmp_path / "fifo.obj")
+    assert batch._cost_estimate(str(tmp_path / "fifo.obj")) == 0.0
+    assert batch._cost_estimate(str(tmp_path / "absent.obj")) == 0.0
+
+
+def test_groups_run_longest_first_and_shrink_towards_the_end():
+    """Every task in exactly one group; groups in decreasing cost of their first mesh (longest first), ties in
+    input order; a mesh at least as costly as the target alone; each group within its bounds; the last groups
+    small (the work left when the last group starts is at most its cost times _GROUP_SPLIT x threads)."""
+    rng = np.random.default_rng(3)
+    costs = np.concatenate([rng.integers(50_000, 90_000, 40), rng.integers(500, 5_000, 400), [3000] * 20])
+    tasks = [{"index": i, "cost": float(c)} for i, c in enumerate(costs)]
+    threads = 2
+    groups = batch._groups(tasks, threads)
+    flat = [task for group in groups for task in group]
+    assert sorted(task["index"] for task in flat) == list(range(len(tasks)))
+    assert flat == sorted(tasks, key=lambda task: (-task["cost"], task["index"]))
+    left = float(costs.sum())
+    for group in groups:
+        target = min(batch._GROUP_MAX_COST, left / (batch._GROUP_SPLIT * threads))
+        cost = sum(task["cost"] for task in group)
+        assert len(group) <= batch._GROUP_MAX_MESHES
+        assert len(group) == 1 or cost - group[-1]["cost"] < target  # closed by the mesh that reached the target
+        assert cost >= target or len(group) == batch._GROUP_MAX_MESHES or group is groups[-1]
+        left -= cost
+    assert all(len(group) == 1 for group in groups[:40])  # the meshes above _GROUP_MAX_COST alone
+    assert 40 < len(groups) < 120
+    assert sum(task["cost"] for task in groups[-1]) <= 3 * 5_000
+    assert batch._groups([], 2) == []
+
+
+def test_a_group_whose_worker_dies_reruns_its_finished_meshes(tmp_path, monkeypatch):
+    """All meshes in one group (monkeypatched bounds) on one worker; the group's third mesh kills its worker
+    every time: the two before it (finished, their rows lost with the worker) and the ones after it (never
+    started) run again, the culprit alone until it is `crashed`; every input has exactly one row."""
+    root, pid_dir = tmp_path / "data", tmp_path / "pids"
+    root.mkdir()
+    pid_dir.mkdir()
+    for i in range(6):
+        write_obj(root / (f"m{i}.obj" if i != 2 else "m2crash.obj"), *torus(30 - 2 * i, 10))
+    monkeypatch.setattr(batch, "_GROUP_SPLIT", 1)
+    monkeypatch.setattr(batch, "_GROUP_MAX_COST", float("inf"))
+    monkeypatch.setenv("MESHQ_BATCH_TEST_HOOK", json.dumps({"pid_dir": str(pid_dir), "crash": ["crash"]}))
+    rows = batch.run([root], tmp_path / "out", quantities=["vertexNormals"], workers=1, retries=1, progress=False)
+    by_name = {os.path.basename(row["input"]): row for row in rows}
+    assert sorted(by_name) == sorted(os.listdir(root))
+    assert by_name["m2crash.obj"]["status"] == "crashed" and "died 2 times" in by_name["m2crash.obj"]["message"]
+    runs = {name: len([p for p in os.listdir(pid_dir) if p.endswith("." + name)]) for name in by_name}
+    # The culprit ran once per attempt; the two meshes finished before it in the group ran again (more
+    # often when a finished retry's result was still on the worker the culprit killed next: Dask loses it).
+    assert runs["m2crash.obj"] == 2 and runs["m0.obj"] >= 2 and runs["m1.obj"] >= 2
+    assert all(runs[f"m{i}.obj"] >= 1 for i in (3, 4, 5))
+    for name, row in by_name.items():
+        if name != "m2crash.obj":
+            assert row["status"] == "ok", row
+            _, geometry = meshq.read(root / name)
+            assert as_bytes(batch.load(tmp_path / "out" / (name + ".npz"))["vertexNormals"]) == as_bytes(
+                geometry.vertex_normals)
+    assert not list((tmp_path / "out").rglob("*.tmp")) and not (tmp_path / "out" / ".meshq-batch").exists()
