@@ -7,7 +7,8 @@
 
 Each input mesh becomes OUT/<its path relative to its root>.npz and one row of OUT/manifest.csv and
 OUT/manifest.jsonl. The work runs on a Dask LocalCluster of worker processes (one per core, one
-thread each) unless `scheduler` names an existing cluster. Dask is imported only when a batch runs,
+thread each) unless `scheduler` names an existing cluster, largest meshes first, small ones grouped
+into one Dask task (_groups). Dask is imported only when a batch runs,
 so `import meshq` does not need it.
 
 Statuses: `ok` (the .npz is written; `missing` lists the requested outputs that do not exist for
@@ -16,9 +17,9 @@ failed a check; no .npz), `timeout` (stopped after `timeout` seconds; no .npz), 
 worker process died on it more than `retries` times; no .npz).
 
 Test-only hook: the environment variable MESHQ_BATCH_TEST_HOOK, when set, holds JSON
-{"pid_dir": DIR, "hold": {"SUBSTRING": SECONDS}, "crash": ["SUBSTRING", ...]}: each task writes an
+{"pid_dir": DIR, "hold": {"SUBSTRING": SECONDS}, "crash": ["SUBSTRING", ...]}: each mesh writes an
 empty file DIR/<pid>.<input file name> when it starts; an input whose name contains a "hold"
-substring sleeps that long on its first attempt (the first task to create its pid file), one whose
+substring sleeps that long on its first attempt (the first run to create its pid file), one whose
 name contains a "crash" substring kills its own worker process on every attempt. The pytest suite
 uses it to kill a worker by pid while it works and to simulate a mesh that always crashes.
 """
@@ -782,7 +783,9 @@ def run(inputs, out, quantities=(), spectrum=0, manifold=False, list_files=(), s
                     client.run(_preimport)
                 threads = max(1, sum(client.nthreads().values()))
                 pending = list(reversed(_groups(tasks, threads)))
-                window = 2 * threads  # groups in flight: two per worker thread, the next one already queued there
+                # Groups in flight: two per worker thread (the next one already queued on its worker), with
+                # the thread count asked again every 5 s (workers may join or leave an existing cluster).
+                window, counted = 2 * threads, time.monotonic()
                 by_key = {}
                 completed = as_completed()
                 submissions = itertools.count()
@@ -794,6 +797,9 @@ def run(inputs, out, quantities=(), spectrum=0, manifold=False, list_files=(), s
                     completed.add(future)
 
                 def refill():
+                    nonlocal window, counted
+                    if pending and time.monotonic() - counted > 5.0:
+                        window, counted = 2 * max(1, sum(client.nthreads().values())), time.monotonic()
                     while pending and len(by_key) < window:
                         submit(pending.pop())
 
