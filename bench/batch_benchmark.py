@@ -1,10 +1,9 @@
 #!/usr/bin/env python3
-"""The meshq-batch benchmark (docs/BATCH.md, docs/BENCHMARKS.md): throughput with 1 and 2 Dask workers,
-the batch's overhead over a plain serial Python loop doing the same work, and the cost per million
-faces of each kind of work.
+"""The meshq-batch benchmark (docs/BATCH.md, docs/BENCHMARKS.md "Datasets"): the batch with 1 and 2 Dask
+workers against plain serial Python loops doing the same work, side by side in one run.
 
     PYTHONPATH=build/python /usr/bin/python3 bench/batch_benchmark.py [--meshes ../shared/meshes]
-        [--count 300] [--spectrum 16] [--work DIR] [--json results.json]
+        [--count 300] [--spectrum 16] [--repeat 3] [--work DIR] [--json results.json]
 
 The dataset is made at run time from the triangle OBJ meshes of --meshes: each is midpoint-subdivided
 (../shared/tools/subdivide.py, or --subdivide) 0 to 3 times, smaller meshes more often, and each
@@ -13,15 +12,23 @@ the mean edge length, alternately as OBJ and binary PLY, until there are --count
 
 Every pass does the same work per mesh: read, vertexGaussianCurvatures and vertexMeanCurvatures,
 cotanLaplacian and vertexLumpedMassMatrix, the first --spectrum eigenpairs (meshq.batch.eigenpairs)
-and an .npz of all of it. The serial loop calls the library directly in this process on one thread
-(meshq.set_num_threads(1), OpenBLAS on one thread, as the batch's workers are); the batch passes
-call meshq.batch.run with 1 and 2 local workers, timed from the call to its return (cluster start
-and stop included). Overhead per worker = (workers x batch time) / serial time - 1. CPU time (user +
-system, of this process and of the workers it started) is reported beside each wall time: on a
-machine shared with other programs the wall times include waiting for a core, the CPU times do not,
-so their ratio (cpu_overhead) is the batch's own cost over the loop's. A run over an empty folder
-measures the fixed cost of a run (starting and stopping the cluster); the *_after_start figures
-leave it out.
+and an .npz of all of it. Each pass is a fresh process of this script (meshq on one thread, OpenBLAS
+on one thread, as in the batch's workers) that imports what it needs, then waits for a go from this
+process, so imports are outside every time and the concurrent passes start together:
+  (a) serial: one plain loop over all meshes;
+  (b) 2 serial: two plain loops run at once over two halves of equal face count (the largest meshes
+      dealt alternately), timed until both end: what the machine itself gives two processes;
+  (c), (d) batch: meshq.batch.run with 1 and 2 local workers, timed from the call to its return
+      (the cluster's start and stop included);
+  empty: meshq.batch.run over an empty folder with 1 and 2 workers, the fixed cost of a run (start
+      and stop of the cluster, the workers' preload); "after start" figures subtract it.
+The passes run in rounds (a, b, c, d, empty 1, empty 2), --repeat rounds, so that a change of load
+on a shared machine reaches all of them alike; each figure is the median over the rounds.
+Overhead per worker against (a) = workers x time / time(a) - 1; for 2 workers against (b) =
+time / time(b) - 1, the cost the batch adds beyond what the hardware loses with two processes.
+CPU time (user + system of the pass's process and its children: the batch's scheduler, nannies and
+workers) is reported beside each wall time: the wall times include waiting for a core when other
+programs share the machine, the CPU times do not.
 """
 
 import argparse
@@ -30,6 +37,7 @@ import os
 import pathlib
 import resource
 import shutil
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -46,14 +54,13 @@ import meshq.batch as batch  # noqa: E402
 REPO = pathlib.Path(__file__).resolve().parents[1]
 QUANTITIES = ["vertexGaussianCurvatures", "vertexMeanCurvatures", "cotanLaplacian", "vertexLumpedMassMatrix"]
 STAGES = {"read": [], "curvatures": QUANTITIES[:2], "operators": QUANTITIES[2:], "spectrum": [], "write": []}
-# (base mesh, the subdivision levels it is used at): a mix from a few hundred to ~80k faces.
+# (base mesh, the subdivision levels it is used at): a mix from 992 to 48,000 faces.
 BASES = {"cat_head.obj": [1, 2, 3], "moebius.obj": [1, 2, 3], "triple_vierbein.obj": [2, 3], "spot.obj": [0, 1],
-         "cow.obj": [0, 1], "teapot.obj": [0, 1], "homer.obj": [0, 1], "fandisk.obj": [0], "rocker-arm.obj": [0],
-         "stanford-bunny.obj": [0]}
+         "cow.obj": [0, 1], "teapot.obj": [0, 1], "homer.obj": [0, 1], "fandisk.obj": [0], "rocker-arm.obj": [0]}
 
 
 def make_dataset(meshes, subdivide, folder, count):
-    """count files under folder from the bases at their levels; returns [(path, faces)]."""
+    """count files under folder/data from the bases at their levels; returns [(path, faces)]."""
     shapes = []
     for name, levels in BASES.items():
         source = meshes / name
@@ -77,26 +84,36 @@ def make_dataset(meshes, subdivide, folder, count):
         path = folder / "data" / shape.stem / f"{i:04d}{'.obj' if i % 2 == 0 else '.ply'}"
         path.parent.mkdir(parents=True, exist_ok=True)
         meshq.write(geometry, path)
-        files.append((path, mesh.n_faces))
+        files.append((str(path), mesh.n_faces))
     shutil.rmtree(folder / "bases")
     return files
 
 
+def halves(files):
+    """Two lists of about equal face count: the meshes from the largest down, each to the lighter list."""
+    parts, loads = ([], []), [0, 0]
+    for path, faces in sorted(files, key=lambda item: -item[1]):
+        lighter = 0 if loads[0] <= loads[1] else 1
+        parts[lighter].append((path, faces))
+        loads[lighter] += faces
+    return parts
+
+
 def cpu_seconds():
-    """CPU time (user + system) of this process and of its finished children (the batch's workers,
-    which the local cluster's nannies start from this process and wait for when it closes)."""
+    """CPU time (user + system) of this process and of its finished children (the batch's nannies and
+    workers, which the local cluster starts from this process and waits for when it closes)."""
     own, children = resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(resource.RUSAGE_CHILDREN)
     return own.ru_utime + own.ru_stime + children.ru_utime + children.ru_stime
 
 
+# ---- The passes (each runs in a child process: --pass JSON) --------------------------------------------------------
+
 def serial_loop(files, spectrum, out):
-    """The plain loop; returns (wall seconds, CPU seconds, {stage: CPU seconds}) with each stage timed
-    separately (process CPU time: the loop runs on one thread, so it is the stage's own work, which
-    other programs on a shared machine do not inflate)."""
-    meshq.set_num_threads(1)
+    """The plain loop; returns its figures, each stage's process CPU time separately (one thread: the
+    stage's own work, which other programs on a shared machine do not inflate)."""
     stages = dict.fromkeys(STAGES, 0.0)
-    start, cpu = time.perf_counter(), cpu_seconds()
     spectra = []
+    start, cpu = time.perf_counter(), cpu_seconds()
     for path, faces in files:
         t = time.process_time()
         mesh, geometry = meshq.read(path)
@@ -115,13 +132,67 @@ def serial_loop(files, spectrum, out):
         t = time.process_time()
         arrays["eigenvalues"], arrays["eigenvectors"] = batch.eigenpairs(
             geometry.cotan_laplacian, geometry.vertex_lumped_mass_matrix, spectrum)
-        stages["spectrum"] += time.process_time() - t
         spectra.append((faces, time.process_time() - t))
+        stages["spectrum"] += spectra[-1][1]
         t = time.process_time()
-        np.savez(out / (path.name + ".npz"), **arrays)
+        np.savez(os.path.join(out, os.path.basename(path) + ".npz"), **arrays)
         stages["write"] += time.process_time() - t
-    return time.perf_counter() - start, cpu_seconds() - cpu, stages, spectra
+    return {"seconds": time.perf_counter() - start, "cpu": cpu_seconds() - cpu, "stages": stages, "spectra": spectra}
 
+
+def batch_pass(folder, spectrum, out, workers):
+    """meshq.batch.run over folder with `workers` local workers; its figures and the summed step times."""
+    start, cpu = time.perf_counter(), cpu_seconds()
+    rows = batch.run([folder], out, quantities=QUANTITIES, spectrum=spectrum, workers=workers, progress=False)
+    seconds, cpu = time.perf_counter() - start, cpu_seconds() - cpu
+    bad = [row for row in rows if row["status"] != "ok" or row["missing"]]
+    if bad:
+        raise SystemExit(f"batch rows not ok: {bad[:3]}")
+    return {"seconds": seconds, "cpu": cpu, "steps": {column: sum(row[column] for row in rows)
+                                                      for column in batch._TIME_COLUMNS}}
+
+
+def child(spec):
+    """A pass in this (child) process: imports are done, tell the parent, wait for its go, run, report."""
+    meshq.set_num_threads(1)
+    if spec["kind"] == "batch":
+        import distributed  # noqa: F401 (imported before the go, as the loops import theirs)
+    for name in ("scipy.linalg", "scipy.sparse.linalg"):
+        __import__(name)
+    print("ready", flush=True)
+    sys.stdin.readline()
+    if spec["kind"] == "serial":
+        result = serial_loop(spec["files"], spec["spectrum"], spec["out"])
+    else:
+        result = batch_pass(spec["folder"], spec["spectrum"], spec["out"], spec["workers"])
+    print(json.dumps(result), flush=True)
+
+
+def run_together(specs):
+    """Runs the passes of specs in child processes started together; (wall seconds until the last one
+    ends, their summed CPU seconds, their results)."""
+    processes = []
+    for spec in specs:
+        pathlib.Path(spec["out"]).mkdir(parents=True, exist_ok=True)
+        processes.append(subprocess.Popen([sys.executable, __file__, "--pass", json.dumps(spec)],
+                                          stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True))
+    for process in processes:
+        if process.stdout.readline().strip() != "ready":
+            raise SystemExit("a benchmark pass failed to start")
+    for process in processes:
+        process.stdin.write("go\n")
+        process.stdin.flush()
+    results = []
+    for process in processes:
+        results.append(json.loads(process.stdout.readline()))
+        if process.wait() != 0:
+            raise SystemExit("a benchmark pass failed")
+    for spec in specs:
+        shutil.rmtree(spec["out"])
+    return max(r["seconds"] for r in results), sum(r["cpu"] for r in results), results
+
+
+# ---- The report ----------------------------------------------------------------------------------------------------
 
 def spectrum_by_size(spectra):
     """The spectrum's CPU seconds per million faces by mesh size: it grows faster than the face count
@@ -135,15 +206,8 @@ def spectrum_by_size(spectra):
     return bins
 
 
-def batch_pass(folder, spectrum, out, workers):
-    """(wall seconds, CPU seconds of client, scheduler and workers, rows) of one meshq.batch.run."""
-    start, cpu = time.perf_counter(), cpu_seconds()
-    rows = batch.run([folder], out, quantities=QUANTITIES, spectrum=spectrum, workers=workers, progress=False)
-    seconds = time.perf_counter() - start
-    bad = [row for row in rows if row["status"] != "ok" or row["missing"]]
-    if bad:
-        raise SystemExit(f"batch rows not ok: {bad[:3]}")
-    return seconds, cpu_seconds() - cpu, rows
+def percent(x):
+    return f"{100 * x:+.1f} %"
 
 
 def main():
@@ -152,54 +216,95 @@ def main():
     parser.add_argument("--subdivide", type=pathlib.Path, default=REPO.parent / "shared" / "tools" / "subdivide.py")
     parser.add_argument("--count", type=int, default=300)
     parser.add_argument("--spectrum", type=int, default=16)
+    parser.add_argument("--repeat", type=int, default=3, help="rounds of all passes (the medians are reported)")
     parser.add_argument("--work", type=pathlib.Path, help="working folder (default: a temporary one, removed)")
     parser.add_argument("--json", type=pathlib.Path, help="also write the figures here")
-    parser.add_argument("--serial-only", action="store_true", help="only the serial loop's per-stage costs")
+    parser.add_argument("--serial-only", action="store_true", help="only one serial loop's per-stage costs")
+    parser.add_argument("--pass", dest="child", help=argparse.SUPPRESS)
     args = parser.parse_args()
+    if args.child:
+        return child(json.loads(args.child))
     work = args.work or pathlib.Path(tempfile.mkdtemp(prefix="meshq-batch-bench-"))
     try:
+        started = time.perf_counter()
         files = make_dataset(args.meshes, args.subdivide, work, args.count)
         faces = sum(f for _, f in files)
+        load_start = os.getloadavg()[0]
         print(f"{len(files)} meshes, {faces:,} faces ({min(f for _, f in files):,} to {max(f for _, f in files):,}"
-              f" per mesh), spectrum k = {args.spectrum}", flush=True)
-        serial_out = work / "serial"
-        serial_out.mkdir()
-        serial, serial_cpu, stages, spectra = serial_loop(files, args.spectrum, serial_out)
-        print(f"serial loop: {serial:.1f} s ({serial_cpu:.1f} s CPU)", flush=True)
+              f" per mesh), spectrum k = {args.spectrum}; made in {time.perf_counter() - started:.0f} s; "
+              f"load average {load_start:.2f}", flush=True)
+        common = {"spectrum": args.spectrum}
+        serial = dict(common, kind="serial", files=files)
         if args.serial_only:
+            _, _, (result,) = run_together([dict(serial, out=str(work / "serial"))])
             print(json.dumps({"meshes": len(files), "faces": faces, "spectrum": args.spectrum,
-                              "serial_cpu_seconds": serial_cpu, "seconds_per_million_faces": {
-                                  stage: seconds / faces * 1e6 for stage, seconds in stages.items()},
-                              "spectrum_seconds_per_million_faces_by_size": spectrum_by_size(spectra)}, indent=2))
+                              "serial_cpu_seconds": result["cpu"], "seconds_per_million_faces": {
+                                  stage: seconds / faces * 1e6 for stage, seconds in result["stages"].items()},
+                              "spectrum_seconds_per_million_faces_by_size": spectrum_by_size(result["spectra"])},
+                             indent=2))
             return
-        passes, cpu, fixed, fixed_cpu = {}, {}, {}, {}
-        (work / "empty").mkdir()
-        for workers in [1, 2]:
-            # The fixed cost of a run: starting and stopping the cluster, measured on an empty folder.
-            fixed[workers], fixed_cpu[workers], _ = batch_pass(work / "empty", args.spectrum, work / "out-empty",
-                                                               workers)
-            passes[workers], cpu[workers], rows = batch_pass(work / "data", args.spectrum, work / f"out{workers}",
-                                                             workers)
-            print(f"batch, {workers} worker(s): {passes[workers]:.1f} s ({cpu[workers]:.1f} s CPU); empty run "
-                  f"{fixed[workers]:.1f} s ({fixed_cpu[workers]:.1f} s CPU)", flush=True)
-        per_million = {stage: seconds / faces * 1e6 for stage, seconds in stages.items()}
-        figures = {
-            "meshes": len(files), "faces": faces, "spectrum": args.spectrum, "serial_seconds": serial,
-            "serial_cpu_seconds": serial_cpu, "batch_seconds": passes, "batch_cpu_seconds": cpu,
-            "throughput_meshes_per_second": {w: len(files) / s for w, s in passes.items()},
-            "speedup_2_over_1": passes[1] / passes[2],
-            "overhead_per_worker": {w: w * s / serial - 1 for w, s in passes.items()},
-            "cpu_overhead": {w: c / serial_cpu - 1 for w, c in cpu.items()},
-            "empty_run_seconds": fixed, "empty_run_cpu_seconds": fixed_cpu,
-            "overhead_per_worker_after_start": {w: w * (s - fixed[w]) / serial - 1 for w, s in passes.items()},
-            "cpu_overhead_after_start": {w: (c - fixed_cpu[w]) / serial_cpu - 1 for w, c in cpu.items()},
-            "load_average_1min_at_end": os.getloadavg()[0],
-            "seconds_per_million_faces": per_million,
-            "spectrum_seconds_per_million_faces_by_size": spectrum_by_size(spectra),
-            "batch_step_seconds_per_million_faces": {
-                column: sum(row[column] for row in rows) / faces * 1e6 for column in batch._TIME_COLUMNS},
+        (work / "empty").mkdir(exist_ok=True)
+        passes = {
+            "serial": lambda: [dict(serial, out=str(work / "serial"))],
+            "2 serial": lambda: [dict(serial, files=half, out=str(work / f"serial{i}"))
+                                 for i, half in enumerate(halves(files))],
+            "batch 1": lambda: [dict(common, kind="batch", folder=str(work / "data"), out=str(work / "b1"), workers=1)],
+            "batch 2": lambda: [dict(common, kind="batch", folder=str(work / "data"), out=str(work / "b2"), workers=2)],
+            "empty 1": lambda: [dict(common, kind="batch", folder=str(work / "empty"), out=str(work / "e1"), workers=1)],
+            "empty 2": lambda: [dict(common, kind="batch", folder=str(work / "empty"), out=str(work / "e2"), workers=2)],
         }
-        print(json.dumps(figures, indent=2))
+        wall, cpu, first = {name: [] for name in passes}, {name: [] for name in passes}, {}
+        for round_ in range(args.repeat):
+            for name, specs in passes.items():
+                seconds, cpu_seconds_, results = run_together(specs())
+                wall[name].append(seconds)
+                cpu[name].append(cpu_seconds_)
+                first.setdefault(name, results)
+            print(f"round {round_ + 1}: " + ", ".join(f"{name} {wall[name][-1]:.1f} s" for name in passes)
+                  + f"; load average {os.getloadavg()[0]:.2f}", flush=True)
+        T = {name: statistics.median(values) for name, values in wall.items()}
+        C = {name: statistics.median(values) for name, values in cpu.items()}
+        after = {1: T["batch 1"] - T["empty 1"], 2: T["batch 2"] - T["empty 2"]}
+        figures = {
+            "meshes": len(files), "faces": faces, "spectrum": args.spectrum, "repeat": args.repeat,
+            "wall_seconds": wall, "cpu_seconds": cpu, "median_wall_seconds": T, "median_cpu_seconds": C,
+            "throughput_2w_over_1w": T["batch 1"] / T["batch 2"],
+            "throughput_2w_over_1w_after_start": after[1] / after[2],
+            "ceiling_2_serial_over_serial": T["serial"] / T["2 serial"],
+            "overhead_per_worker_vs_serial": {1: T["batch 1"] / T["serial"] - 1, 2: 2 * T["batch 2"] / T["serial"] - 1},
+            "overhead_per_worker_vs_serial_after_start": {1: after[1] / T["serial"] - 1,
+                                                          2: 2 * after[2] / T["serial"] - 1},
+            "overhead_2w_vs_2_serial": T["batch 2"] / T["2 serial"] - 1,
+            "overhead_2w_vs_2_serial_after_start": after[2] / T["2 serial"] - 1,
+            "cpu_overhead_vs_serial": {1: C["batch 1"] / C["serial"] - 1, 2: C["batch 2"] / C["serial"] - 1},
+            "cpu_overhead_2w_vs_2_serial": C["batch 2"] / C["2 serial"] - 1,
+            "load_average_1min": {"start": load_start, "end": os.getloadavg()[0]},
+            "seconds_per_million_faces": {stage: seconds / faces * 1e6
+                                          for stage, seconds in first["serial"][0]["stages"].items()},
+            "spectrum_seconds_per_million_faces_by_size": spectrum_by_size(first["serial"][0]["spectra"]),
+            "batch_step_seconds_per_million_faces": {column: seconds / faces * 1e6
+                                                     for column, seconds in first["batch 1"][0]["steps"].items()},
+        }
+        rows = [("(a) serial loop", "serial", 1), ("(b) 2 serial loops, halves at once", "2 serial", 2),
+                ("(c) batch, 1 worker", "batch 1", 1), ("(d) batch, 2 workers", "batch 2", 2),
+                ("empty run, 1 worker (start + stop)", "empty 1", 1), ("empty run, 2 workers", "empty 2", 2)]
+        print(f"\nmedians of {args.repeat} rounds; {len(files)} meshes, {faces:,} faces, k = {args.spectrum}")
+        print(f"{'pass':<38}{'wall [s]':>9}{'CPU [s]':>9}{'meshes/s':>10}")
+        for label, name, _ in rows:
+            rate = f"{len(files) / T[name]:10.2f}" if not name.startswith("empty") else f"{'':>10}"
+            print(f"{label:<38}{T[name]:9.2f}{C[name]:9.2f}{rate}")
+        o, oa = figures["overhead_per_worker_vs_serial"], figures["overhead_per_worker_vs_serial_after_start"]
+        print(f"\nthroughput 2 workers / 1 worker: {figures['throughput_2w_over_1w']:.3f} "
+              f"(after start {figures['throughput_2w_over_1w_after_start']:.3f}); "
+              f"the machine's ceiling, (a) / (b): {figures['ceiling_2_serial_over_serial']:.3f}")
+        print(f"overhead per worker against (a): 1 worker {percent(o[1])} (after start {percent(oa[1])}), "
+              f"2 workers {percent(o[2])} (after start {percent(oa[2])})")
+        print(f"overhead of 2 workers against (b): {percent(figures['overhead_2w_vs_2_serial'])} "
+              f"(after start {percent(figures['overhead_2w_vs_2_serial_after_start'])})")
+        print(f"CPU overhead: 1 worker against (a) {percent(figures['cpu_overhead_vs_serial'][1])}, "
+              f"2 workers against (b) {percent(figures['cpu_overhead_2w_vs_2_serial'])}")
+        print(f"load average (1 min): {load_start:.2f} at the start, {os.getloadavg()[0]:.2f} at the end; "
+              f"total {time.perf_counter() - started:.0f} s")
         if args.json:
             args.json.write_text(json.dumps(figures, indent=2) + "\n")
     finally:
