@@ -155,10 +155,8 @@ def batch_pass(folder, spectrum, out, workers):
 def child(spec):
     """A pass in this (child) process: imports are done, tell the parent, wait for its go, run, report."""
     meshq.set_num_threads(1)
-    if spec["kind"] == "batch":
-        import distributed  # noqa: F401 (imported before the go, as the loops import theirs)
-    for name in ("scipy.linalg", "scipy.sparse.linalg"):
-        __import__(name)
+    for name in ["scipy.linalg", "scipy.sparse.linalg"] + ["distributed"] * (spec["kind"] == "batch"):
+        __import__(name)  # before the go: every pass's imports stay outside its time
     print("ready", flush=True)
     sys.stdin.readline()
     if spec["kind"] == "serial":

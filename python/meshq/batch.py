@@ -25,6 +25,7 @@ uses it to kill a worker by pid while it works and to simulate a mesh that alway
 """
 
 import argparse
+import collections
 import csv
 import glob
 import hashlib
@@ -707,13 +708,6 @@ def _local_cluster(workers, memory_limit):
                         silence_logs=logging.ERROR)
 
 
-def _deaths(task):
-    """How many workers died while they ran this input: the start markers process_mesh left behind (one per
-    attempt and process; process_mesh removes its marker when it returns)."""
-    prefix = f"{task['index']}."
-    return sum(1 for name in os.listdir(task["run_dir"]) if name.startswith(prefix) and ".started." in name)
-
-
 def run(inputs, out, quantities=(), spectrum=0, manifold=False, list_files=(), scheduler=None, workers=None,
         memory_limit=None, timeout=None, resume=False, retries=2, progress=True):
     """Runs the batch (the meshq-batch command; docs/BATCH.md) and returns the manifest's rows (dicts).
@@ -835,16 +829,20 @@ def run(inputs, out, quantities=(), spectrum=0, manifold=False, list_files=(), s
 def _after_a_death(group, retries, submit):
     """The rows of a group whose worker died (KilledWorker), after submitting again what is retried.
 
-    A mesh with a timeout marker is `timeout`; one that has been running when its worker died
-    (start markers left, _deaths) more than `retries` times is `crashed`. The others are run
+    A mesh with a timeout marker is `timeout`; one that has been running when its worker died (the
+    start markers process_mesh left behind, one per attempt and process) more than `retries` times
+    is `crashed`. The others are run
     again: each mesh with a death on its record alone (so that a mesh that kills its worker takes
     no other mesh with it), the rest (not started, or finished before the death: their rows died
     with the worker) together, every one with its attempt counted up.
     """
+    markers = os.listdir(group[0]["run_dir"])  # once for the group: a large run's folder holds many
+    deaths_of = collections.Counter(name.split(".", 1)[0] for name in markers if ".started." in name)
+    timed_out = {name.split(".", 1)[0] for name in markers if name.endswith(".timeout")}
     rows, alone, together = [], [], []
     for task in group:
-        deaths = _deaths(task)
-        if _timed_out(task):
+        deaths = deaths_of[str(task["index"])]
+        if str(task["index"]) in timed_out:
             rows.append(_lost_row(task, "timeout", f"stopped after {task['timeout']:g} s (--timeout)"))
         elif deaths > retries:
             rows.append(_lost_row(task, "crashed", f"the worker process died {deaths} times while processing "
@@ -856,10 +854,6 @@ def _after_a_death(group, retries, submit):
     if together:
         submit(together)
     return rows
-
-
-def _timed_out(task):
-    return os.path.exists(os.path.join(task["run_dir"], f"{task['index']}.timeout"))
 
 
 def _lost_row(task, status, message):
