@@ -49,14 +49,19 @@ set_target_properties(meshq_python PROPERTIES OUTPUT_NAME _meshq LIBRARY_OUTPUT_
 target_link_libraries(meshq_python PRIVATE meshq)
 meshq_target_warnings(meshq_python)
 
-# The pure-Python files next to the extension, copied at build time.
+# The pure-Python files next to the extension, copied whenever one of them changes.
 file(GLOB MESHQ_PYTHON_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/meshq/*.py
      ${CMAKE_CURRENT_SOURCE_DIR}/meshq/*.pyi ${CMAKE_CURRENT_SOURCE_DIR}/meshq/py.typed)
+set(meshq_python_copies)
 foreach(file ${MESHQ_PYTHON_FILES})
   get_filename_component(name ${file} NAME)
-  add_custom_command(TARGET meshq_python POST_BUILD
-    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${file} ${MESHQ_PYTHON_PACKAGE_DIR}/${name})
+  add_custom_command(OUTPUT ${MESHQ_PYTHON_PACKAGE_DIR}/${name}
+    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${file} ${MESHQ_PYTHON_PACKAGE_DIR}/${name}
+    DEPENDS ${file})
+  list(APPEND meshq_python_copies ${MESHQ_PYTHON_PACKAGE_DIR}/${name})
 endforeach()
+add_custom_target(meshq_python_files ALL DEPENDS ${meshq_python_copies})
+add_dependencies(meshq_python meshq_python_files)
 
 # Install into <prefix>/lib/pythonX.Y/{dist,site}-packages: the directory Debian's python3 searches
 # under /usr/local (dist-packages), or the upstream layout (site-packages).
