@@ -722,6 +722,93 @@ TEST(ManifoldMutation, TriangulateRealPolygonMesh) {
   ASSERT_NO_THROW(mesh->validateConnectivity());
 }
 
+// ---- The direct splitEdgeTriangular and triangulate against their definitions
+
+namespace {
+
+// splitEdgeTriangular as the reference defines it: insertVertexAlongEdge, then connectVertices
+// across the triangle on each side of the edge.
+Halfedge splitByComposition(ManifoldSurfaceMesh& mesh, Edge e) {
+  Halfedge he = mesh.insertVertexAlongEdge(e);
+  mesh.connectVertices(he, he.next().next());
+  if (he.twin().isInterior()) {
+    Halfedge heFirst = he.twin().next();
+    mesh.connectVertices(heFirst, heFirst.next().next());
+  }
+  return he;
+}
+
+// triangulate as the reference defines it: a fan of connectVertices from f.halfedge()'s tail.
+std::vector<Face> triangulateByComposition(ManifoldSurfaceMesh& mesh, Face f) {
+  std::vector<Halfedge> sides;
+  for (Halfedge he : f.adjacentHalfedges()) sides.push_back(he);
+  std::vector<Face> faces{f};
+  Halfedge connectHe = f.halfedge();
+  for (size_t i = 2; i + 1 < sides.size(); i++) {
+    connectHe = mesh.connectVertices(connectHe, sides[i]);
+    faces.push_back(connectHe.twin().face());
+  }
+  return faces;
+}
+
+// A closed n-gonal prism: caps 0 .. n-1 (bottom, facing down) and n .. 2n-1, n quads between.
+std::vector<std::vector<size_t>> prism(size_t n) {
+  std::vector<std::vector<size_t>> polygons(2);
+  for (size_t i = 0; i < n; i++) {
+    polygons[0].push_back(n - 1 - i);
+    polygons[1].push_back(n + i);
+    polygons.push_back({i, (i + 1) % n, n + (i + 1) % n, n + i});
+  }
+  return polygons;
+}
+
+} // namespace
+
+TEST(ManifoldMutation, SplitEqualsItsCompositionBitForBit) {
+  // Random edges (old and new) of a grid with boundary and of a closed sphere, split on two copies
+  // in lockstep through several growths of every buffer: every array, counter and capacity agrees.
+  for (const auto& polygons : {diagonalGrid(5), meshq_test::icosphere(1).polygons}) {
+    auto direct = build(polygons), composed = build(polygons);
+    std::mt19937_64 rng(18);
+    const size_t nSplits = 4 * direct->nEdges();
+    size_t boundarySplits = 0;
+    for (size_t k = 0; k < nSplits; k++) {
+      const size_t e = rng() % direct->nEdges(); // splits remove nothing: every index is live
+      boundarySplits += direct->edge(e).isBoundary() ? 1 : 0;
+      const Halfedge he = direct->splitEdgeTriangular(direct->edge(e));
+      ASSERT_EQ(he.getIndex(), splitByComposition(*composed, composed->edge(e)).getIndex()) << "split " << k;
+      ASSERT_TRUE(RawState(*direct) == RawState(*composed)) << "split " << k << " of e_" << e;
+    }
+    ASSERT_NO_THROW(direct->validateConnectivity());
+    EXPECT_TRUE(direct->isTriangular());
+    EXPECT_EQ(direct->nFaces(), polygons.size() + 2 * nSplits - boundarySplits);
+  }
+}
+
+TEST(ManifoldMutation, TriangulateEqualsItsCompositionBitForBit) {
+  // Quads, a hexagon and prisms whose caps have 5 to 40 sides, triangulated face by face on two
+  // copies in lockstep: the same faces returned, every array, counter and capacity equal.
+  std::vector<std::vector<std::vector<size_t>>> meshes{meshq_test::planarQuadGrid(7, 5).polygons,
+                                                       {{0, 1, 2, 3, 4, 5}}};
+  for (size_t n : {5, 16, 17, 40}) meshes.push_back(prism(n));
+  for (const auto& polygons : meshes) {
+    auto direct = build(polygons), composed = build(polygons);
+    long extraFaces = 0;
+    for (size_t f = 0; f < polygons.size(); f++) {
+      extraFaces += long(polygons[f].size()) - 3;
+      const std::vector<Face> a = direct->triangulate(direct->face(f));
+      const std::vector<Face> b = triangulateByComposition(*composed, composed->face(f));
+      ASSERT_EQ(a.size(), polygons[f].size() - 2);
+      ASSERT_EQ(a.size(), b.size());
+      for (size_t i = 0; i < a.size(); i++) ASSERT_EQ(a[i].getIndex(), b[i].getIndex()) << "face " << f;
+      ASSERT_TRUE(RawState(*direct) == RawState(*composed)) << "face " << f << " of degree " << polygons[f].size();
+    }
+    ASSERT_NO_THROW(direct->validateConnectivity());
+    EXPECT_TRUE(direct->isTriangular());
+    EXPECT_EQ(long(direct->nFaces()), long(polygons.size()) + extraFaces);
+  }
+}
+
 // ---- Dead and foreign elements
 
 TEST(ManifoldMutation, DeadOrForeignElementsThrowNamingThem) {

@@ -139,13 +139,76 @@ Halfedge ManifoldSurfaceMesh::splitEdgeTriangular(Edge e) {
   requireLive(this, "splitEdgeTriangular", e);
   requireTrianglesBeside("splitEdgeTriangular", e);
 
-  Halfedge he = insertVertexAlongEdge(e);
-  connectVertices(he, he.next().next()); // the primary face: new face on he's side
-  if (he.twin().isInterior()) {
-    Halfedge heFirst = he.twin().next();
-    connectVertices(heFirst, heFirst.next().next()); // the secondary face: new face on heBNew's side
+  // The reference's definition: insertVertexAlongEdge(e), then connectVertices(he, he.next().next())
+  // cuts the primary face and, when the twin is interior, connectVertices(heFirst,
+  // heFirst.next().next()) with heFirst = he.twin().next() the secondary one. Below, the same new
+  // elements in the same order and the same final arrays, written directly.
+  // Before: A = e.halfedge() (vBottom -> vTop) in triangle fA = (A, A2, A3), A3 leaving vC; its twin
+  // B (vTop -> vBottom) in fB, a triangle (B, B2, B3) with B3 leaving vD, or a boundary loop.
+  // New: vertex m; edges h0 (vBottom -> m), h1 (m -> vC), h2 (m -> vD) with twins h0 + 1, ...;
+  // faces g1 (after the primary cut) and g2 (the secondary). After:
+  //   fA = (h0, h1, A3), g1 = (A, A2, h1 + 1), A from m;
+  //   fB = (B, h2, B3), g2 = (h0 + 1, B2, h2 + 1), or on the boundary the loop ... B, h0 + 1, B2 ...
+  const size_t A = 2 * e.getIndex(), B = A + 1;
+  if (heFaceArr[A] == heFaceArr[B]) {
+    // Both sides of e in one face (a loop edge beside it): the composition itself, which refuses
+    // the second step as the reference does.
+    Halfedge he = insertVertexAlongEdge(e);
+    connectVertices(he, he.next().next());
+    if (he.twin().isInterior()) {
+      Halfedge heFirst = he.twin().next();
+      connectVertices(heFirst, heFirst.next().next());
+    }
+    return he;
   }
-  return he;
+  const bool isBoundary = heFaceArr[B] >= nFacesFillCount;
+  const size_t m = getNewVertex().getIndex();
+  const size_t h0 = getNewEdgeTriple(isBoundary).getIndex();
+  const size_t h1 = getNewEdgeTriple(false).getIndex();
+  const size_t g1 = getNewFace().getIndex();
+  // Read after the new slots: a growth of the face buffer moves the boundary loops' slots.
+  const size_t fA = heFaceArr[A], fB = heFaceArr[B];
+  const size_t A2 = heNextArr[A], A3 = heNextArr[A2], B2 = heNextArr[B];
+  const size_t vBottom = heVertexArr[A], vC = heVertexArr[A3];
+
+  vHalfedgeArr[m] = A;
+  if (vHalfedgeArr[vBottom] == A) vHalfedgeArr[vBottom] = h0;
+  heVertexArr[A] = m;
+  heVertexArr[h0] = vBottom;
+  heVertexArr[h0 + 1] = m;
+  heVertexArr[h1] = m;
+  heVertexArr[h1 + 1] = vC;
+  heNextArr[h0] = h1;
+  heNextArr[h1] = A3;
+  heNextArr[A3] = h0;
+  heNextArr[A2] = h1 + 1;
+  heNextArr[h1 + 1] = A;
+  heFaceArr[h0] = heFaceArr[h1] = fA;
+  heFaceArr[A] = heFaceArr[A2] = heFaceArr[h1 + 1] = g1;
+  fHalfedgeArr[fA] = h1;
+  fHalfedgeArr[g1] = h1 + 1;
+  if (isBoundary) {
+    heNextArr[B] = h0 + 1;
+    heNextArr[h0 + 1] = B2;
+    heFaceArr[h0 + 1] = fB;
+    return Halfedge(this, A);
+  }
+
+  const size_t h2 = getNewEdgeTriple(false).getIndex();
+  const size_t g2 = getNewFace().getIndex();
+  const size_t B3 = heNextArr[B2], vD = heVertexArr[B3];
+  heVertexArr[h2] = m;
+  heVertexArr[h2 + 1] = vD;
+  heNextArr[B] = h2;
+  heNextArr[h2] = B3;
+  heNextArr[h0 + 1] = B2;
+  heNextArr[B2] = h2 + 1;
+  heNextArr[h2 + 1] = h0 + 1;
+  heFaceArr[h2] = fB;
+  heFaceArr[h0 + 1] = heFaceArr[B2] = heFaceArr[h2 + 1] = g2;
+  fHalfedgeArr[fB] = h2;
+  fHalfedgeArr[g2] = h2 + 1;
+  return Halfedge(this, A);
 }
 
 Halfedge ManifoldSurfaceMesh::connectVertices(Halfedge heA, Halfedge heB) {
@@ -227,21 +290,64 @@ std::vector<Face> ManifoldSurfaceMesh::triangulate(Face f) {
   if (f.isBoundaryLoop()) refuse("triangulate", std::to_string(f), "the face is a boundary loop");
   if (f.isTriangle()) return {f};
 
-  std::vector<Halfedge> sides;
-  for (Halfedge he : f.adjacentHalfedges()) sides.push_back(he);
-  // Every diagonal leaves sides[0]'s tail: it must not come round again (a degenerate face).
-  for (size_t i = 2; i + 1 < sides.size(); i++) {
-    if (sides[i].vertex() != sides[0].vertex()) continue;
+  // The sides s_0 .. s_{k-1} from f.halfedge(), tails v_0 .. v_{k-1} (on the stack for the usual
+  // small degrees).
+  constexpr size_t kInline = 16;
+  size_t inlineSides[kInline];
+  std::vector<size_t> heapSides;
+  size_t* sides = inlineSides;
+  const size_t first = fHalfedgeArr[f.getIndex()];
+  size_t k = 0;
+  for (size_t h = first;; h = heNextArr[h]) {
+    if (k == kInline) {
+      heapSides.assign(inlineSides, inlineSides + kInline);
+      sides = nullptr;
+    }
+    if (sides == nullptr) {
+      heapSides.push_back(h);
+    } else {
+      sides[k] = h;
+    }
+    k++;
+    if (heNextArr[h] == first) break;
+  }
+  if (sides == nullptr) sides = heapSides.data();
+  const size_t v0 = heVertexArr[sides[0]];
+  // Every diagonal leaves v_0: it must not come round again (a degenerate face).
+  for (size_t i = 2; i + 1 < k; i++) {
+    if (heVertexArr[sides[i]] != v0) continue;
     refuse("triangulate", std::to_string(f),
-           "the face passes twice through " + std::to_string(sides[0].vertex()) + ", a fan from it would make a loop");
+           "the face passes twice through " + std::to_string(Vertex(this, v0)) + ", a fan from it would make a loop");
   }
-  std::vector<Face> allFaces{f};
-  // Fan from sides[0]'s tail: each connectVertices cuts off the triangle (v0, v_{i-1}, v_i) as a new face.
-  Halfedge connectHe = f.halfedge();
-  for (size_t i = 2; i + 1 < sides.size(); i++) {
-    connectHe = connectVertices(connectHe, sides[i]);
-    allFaces.push_back(connectHe.twin().face());
+
+  // The reference's fan: for i = 2 .. k-2, connectVertices(d, s_i) with d the previous diagonal
+  // (f.halfedge() at first) cuts off the triangle (v_0, v_{i-1}, v_i) as a new face. The same new
+  // elements (diagonal j and then face g_j, j = 1 .. k-3) and the same final arrays, in one pass:
+  // diagonal d_j runs v_0 -> v_{j+1} in what is left of f, its twin v_{j+1} -> v_0 in g_j;
+  //   g_1 = (s_0, s_1, d_1 + 1), g_j = (d_{j-1}, s_j, d_j + 1), f = (d_{k-3}, s_{k-2}, s_{k-1}).
+  std::vector<Face> allFaces;
+  allFaces.reserve(k - 2);
+  allFaces.push_back(f);
+  size_t previous = sides[0]; // the side before s_j in g_j: s_0's place is taken by d_{j-1}
+  for (size_t j = 1; j + 2 < k; j++) {
+    const size_t d = getNewEdgeTriple(false).getIndex();
+    const size_t g = getNewFace().getIndex();
+    allFaces.push_back(Face(this, g));
+    heVertexArr[d] = v0;
+    heVertexArr[d + 1] = heVertexArr[sides[j + 1]];
+    heFaceArr[d + 1] = g;
+    heFaceArr[previous] = heFaceArr[sides[j]] = g;
+    heNextArr[previous] = sides[j]; // unchanged for j = 1 (s_0 -> s_1)
+    heNextArr[sides[j]] = d + 1;
+    heNextArr[d + 1] = previous;
+    fHalfedgeArr[g] = d + 1;
+    previous = d;
   }
+  // What is left of f: the last diagonal, then s_{k-2} and s_{k-1}.
+  heNextArr[previous] = sides[k - 2];
+  heNextArr[sides[k - 1]] = previous;
+  heFaceArr[previous] = f.getIndex();
+  fHalfedgeArr[f.getIndex()] = previous;
   return allFaces;
 }
 
@@ -360,10 +466,14 @@ Vertex ManifoldSurfaceMesh::collapseEdgeTriangular(Edge e) {
     }
     return false;
   };
+  // Around `from` by twin().next(), which reads no tails: the walk may rewrite them as it goes.
   auto reassignOutgoing = [&](Vertex from, Vertex to) {
-    std::vector<size_t> outgoing;
-    for (Halfedge he : from.outgoingHalfedges()) outgoing.push_back(he.getIndex());
-    for (size_t h : outgoing) heVertexArr[h] = to.getIndex();
+    const size_t start = vHalfedgeArr[from.getIndex()];
+    size_t h = start;
+    do {
+      heVertexArr[h] = to.getIndex();
+      h = heNextArr[h ^ 1];
+    } while (h != start);
   };
 
   if (e.isBoundary()) {

@@ -6,10 +6,20 @@
 // quarter of the buffer. Every growth runs the element kind's expand callbacks (MeshData resizes
 // there). compress() keeps the relative order of the live elements of each kind and shrinks every
 // buffer to the element count.
+//
+// A growth copies each array into a fresh allocation. Of an edit sequence's time, that memory's
+// first touch (a page fault and the kernel's zeroing per 4 KiB page) costs more than the copy
+// itself, so fresh buffers of 4 MiB or more are advised for huge pages before their first write
+// (utilities/memory_advice.h), and the arrays of one element kind, which grow together, are
+// copied concurrently, one per thread. compress() writes each permuted array once, renumbered in
+// the same pass, into fresh memory advised the same way.
 
 #include "geometrycentral/surface/surface_mesh.h"
+#include "geometrycentral/utilities/memory_advice.h"
 
 #include <algorithm>
+#include <exception>
+#include <initializer_list>
 #include <stdexcept>
 
 namespace geometrycentral {
@@ -19,27 +29,73 @@ namespace {
 
 size_t grownCapacity(size_t capacity) { return std::max(capacity + capacity / 4, capacity + 16); }
 
+// Below this many bytes per array a growth stays on the calling thread (waking the team costs
+// more than the copy).
+constexpr size_t kConcurrentGrowthBytes = size_t(4) << 20;
+
 // Resizes to exactly `size` slots (std::vector::resize alone may double the allocation), filling
-// new slots with `value`.
+// new slots with `value`, in a fresh allocation advised for huge pages before its first write.
 template <typename T>
 void growTo(std::vector<T>& array, size_t size, T value) {
-  array.reserve(size);
-  array.resize(size, value);
+  std::vector<T> grown;
+  grown.reserve(size);
+  adviseHugePages(grown.data(), size * sizeof(T));
+  grown.insert(grown.end(), array.begin(), array.end());
+  grown.resize(size, value);
+  array.swap(grown);
+}
+
+// growTo(*array, size, INVALID_IND) for each array, one array per thread when they are large. When
+// an allocation fails (std::bad_alloc), every array is cut back to its old size (which never
+// reallocates) and the exception is rethrown: the mesh stays as it was.
+void growAllTo(std::initializer_list<std::vector<size_t>*> arrays, size_t size) {
+  std::vector<std::vector<size_t>*> list(arrays);
+  std::vector<size_t> oldSizes;
+  for (const std::vector<size_t>* array : list) oldSizes.push_back(array->size());
+  std::exception_ptr failure;
+  const long long n = static_cast<long long>(list.size());
+#pragma omp parallel for schedule(dynamic, 1) if (n > 1 && size * sizeof(size_t) >= kConcurrentGrowthBytes)
+  for (long long i = 0; i < n; i++) {
+    try {
+      growTo(*list[i], size, INVALID_IND);
+    } catch (...) {
+#pragma omp critical(meshq_grow_failure)
+      if (!failure) failure = std::current_exception();
+    }
+  }
+  if (!failure) return;
+  for (size_t i = 0; i < list.size(); i++) list[i]->resize(oldSizes[i]);
+  std::rethrow_exception(failure);
+}
+
+// A buffer of exactly n slots for a pass that writes every slot in order: reserved (nothing
+// written yet) and advised for huge pages.
+template <typename T>
+std::vector<T> freshOutput(size_t n) {
+  std::vector<T> out;
+  out.reserve(n);
+  adviseHugePages(out.data(), n * sizeof(T));
+  return out;
 }
 
 // out[i] = in[newToOld[i]], in a buffer of exactly the new size.
 template <typename T>
 std::vector<T> permuted(const std::vector<T>& in, const std::vector<size_t>& newToOld) {
-  std::vector<T> out(newToOld.size());
-  for (size_t i = 0; i < newToOld.size(); i++) out[i] = in[newToOld[i]];
+  std::vector<T> out = freshOutput<T>(newToOld.size());
+  for (size_t i : newToOld) out.push_back(in[i]);
   return out;
 }
 
-// Replaces every index x (other than INVALID_IND) by oldToNew[x].
-void renumber(std::vector<size_t>& values, const std::vector<size_t>& oldToNew) {
-  for (size_t& x : values) {
-    if (x != INVALID_IND) x = oldToNew[x];
+// out[i] = oldToNew[in[newToOld[i]]] (INVALID_IND stays): an index array permuted and renumbered
+// in one pass.
+std::vector<size_t> permutedRenumbered(const std::vector<size_t>& in, const std::vector<size_t>& newToOld,
+                                       const std::vector<size_t>& oldToNew) {
+  std::vector<size_t> out = freshOutput<size_t>(newToOld.size());
+  for (size_t i : newToOld) {
+    const size_t x = in[i];
+    out.push_back(x == INVALID_IND ? INVALID_IND : oldToNew[x]);
   }
+  return out;
 }
 
 // The live slots of [0, fill) in order (new -> old) and the inverse map (old -> new).
@@ -76,10 +132,10 @@ void SurfaceMesh::setFillCountsToCounts() {
 Vertex SurfaceMesh::getNewVertex() {
   if (nVerticesFillCount == vHalfedgeArr.size()) {
     const size_t capacity = grownCapacity(vHalfedgeArr.size());
-    growTo(vHalfedgeArr, capacity, INVALID_IND);
-    if (!useImplicitTwinFlag) {
-      growTo(vHeOutStartArr, capacity, INVALID_IND);
-      growTo(vHeInStartArr, capacity, INVALID_IND);
+    if (useImplicitTwinFlag) {
+      growAllTo({&vHalfedgeArr}, capacity);
+    } else {
+      growAllTo({&vHalfedgeArr, &vHeOutStartArr, &vHeInStartArr}, capacity);
     }
     runCallbacks(vertexExpandCallbackList, capacity);
   }
@@ -92,11 +148,9 @@ Halfedge SurfaceMesh::getNewHalfedge(bool isInterior) {
   if (useImplicitTwinFlag) throw std::logic_error("getNewHalfedge: a manifold mesh creates halfedges in twin pairs");
   if (nHalfedgesFillCount == heNextArr.size()) {
     const size_t capacity = grownCapacity(heNextArr.size());
-    for (std::vector<size_t>* array : {&heNextArr, &heVertexArr, &heFaceArr, &heEdgeArr, &heSiblingArr,
-                                       &heVertOutNextArr, &heVertInNextArr}) {
-      growTo(*array, capacity, INVALID_IND);
-    }
-    growTo(heOrientArr, capacity, char(0));
+    growTo(heOrientArr, capacity, char(0)); // first: a failure below cuts the others back to heNextArr's size
+    growAllTo({&heNextArr, &heVertexArr, &heFaceArr, &heEdgeArr, &heSiblingArr, &heVertOutNextArr, &heVertInNextArr},
+              capacity);
     runCallbacks(halfedgeExpandCallbackList, capacity);
   }
   nHalfedgesCount++;
@@ -108,8 +162,9 @@ Halfedge SurfaceMesh::getNewHalfedge(bool isInterior) {
 Edge SurfaceMesh::getNewEdge() {
   if (useImplicitTwinFlag) throw std::logic_error("getNewEdge: a manifold mesh creates edges with their halfedges");
   if (nEdgesFillCount == nEdgesCapacityCount) {
-    nEdgesCapacityCount = grownCapacity(nEdgesCapacityCount);
-    growTo(eHalfedgeArr, nEdgesCapacityCount, INVALID_IND);
+    const size_t capacity = grownCapacity(nEdgesCapacityCount);
+    growAllTo({&eHalfedgeArr}, capacity);
+    nEdgesCapacityCount = capacity;
     runCallbacks(edgeExpandCallbackList, nEdgesCapacityCount);
   }
   nEdgesCount++;
@@ -133,7 +188,7 @@ Halfedge SurfaceMesh::getNewEdgeTriple(bool onBoundary) {
   // Implicit twins: halfedges 2e and 2e + 1 belong to edge e, so both buffers grow together.
   if (nHalfedgesFillCount + 2 > heNextArr.size()) {
     const size_t capacity = 2 * grownCapacity(heNextArr.size() / 2);
-    for (std::vector<size_t>* array : {&heNextArr, &heVertexArr, &heFaceArr}) growTo(*array, capacity, INVALID_IND);
+    growAllTo({&heNextArr, &heVertexArr, &heFaceArr}, capacity);
     nEdgesCapacityCount = capacity / 2;
     runCallbacks(halfedgeExpandCallbackList, capacity);
     runCallbacks(edgeExpandCallbackList, nEdgesCapacityCount);
@@ -324,72 +379,67 @@ void SurfaceMesh::removeFromSiblingCycle(Halfedge h) {
 
 void SurfaceMesh::compress() {
   if (isCompressedFlag) return;
-  std::vector<size_t> newToOld, oldToNew;
-
+  // Every kind's map first (no element lives or dies while compressing), so that each array is
+  // permuted by its own kind's map and renumbered by its values' kind's map in one pass.
+  std::vector<size_t> heNewToOld, heOldToNew, vNewToOld, vOldToNew, eNewToOld, eOldToNew;
   // Halfedges (on M, dead in twin pairs, so the pairs and hence the edges keep their layout).
-  liveSlots(nHalfedgesFillCount, [&](size_t h) { return heNextArr[h] != INVALID_IND; }, newToOld, oldToNew);
-  heNextArr = permuted(heNextArr, newToOld);
-  heVertexArr = permuted(heVertexArr, newToOld);
-  heFaceArr = permuted(heFaceArr, newToOld);
-  renumber(heNextArr, oldToNew);
-  renumber(vHalfedgeArr, oldToNew);
-  renumber(fHalfedgeArr, oldToNew);
+  liveSlots(nHalfedgesFillCount, [&](size_t h) { return heNextArr[h] != INVALID_IND; }, heNewToOld, heOldToNew);
+  liveSlots(nVerticesFillCount, [&](size_t v) { return vHalfedgeArr[v] != INVALID_IND; }, vNewToOld, vOldToNew);
   if (!useImplicitTwinFlag) {
-    heEdgeArr = permuted(heEdgeArr, newToOld);
-    heSiblingArr = permuted(heSiblingArr, newToOld);
-    heOrientArr = permuted(heOrientArr, newToOld);
-    heVertOutNextArr = permuted(heVertOutNextArr, newToOld);
-    heVertInNextArr = permuted(heVertInNextArr, newToOld);
-    for (std::vector<size_t>* array :
-         {&heSiblingArr, &heVertOutNextArr, &heVertInNextArr, &vHeOutStartArr, &vHeInStartArr, &eHalfedgeArr}) {
-      renumber(*array, oldToNew);
+    liveSlots(nEdgesFillCount, [&](size_t e) { return eHalfedgeArr[e] != INVALID_IND; }, eNewToOld, eOldToNew);
+  }
+  // Faces, then boundary loops: the faces take slots [0, F), the loops [F, F + B) in their old
+  // slot order, so loop indices (slot size − 1 − bl) keep their relative order.
+  const size_t oldFaceSlots = fHalfedgeArr.size(), firstLoopSlot = oldFaceSlots - nBoundaryLoopsFillCount;
+  std::vector<size_t> slotNewToOld, slotOldToNew(oldFaceSlots, INVALID_IND);
+  for (size_t s = 0; s < oldFaceSlots; s++) {
+    if ((s < nFacesFillCount || s >= firstLoopSlot) && fHalfedgeArr[s] != INVALID_IND) {
+      slotOldToNew[s] = slotNewToOld.size();
+      slotNewToOld.push_back(s);
     }
   }
-  runCallbacks(halfedgePermuteCallbackList, newToOld);
+
+  heNextArr = permutedRenumbered(heNextArr, heNewToOld, heOldToNew);
+  heVertexArr = permutedRenumbered(heVertexArr, heNewToOld, vOldToNew);
+  heFaceArr = permutedRenumbered(heFaceArr, heNewToOld, slotOldToNew);
+  if (!useImplicitTwinFlag) {
+    heEdgeArr = permutedRenumbered(heEdgeArr, heNewToOld, eOldToNew);
+    heSiblingArr = permutedRenumbered(heSiblingArr, heNewToOld, heOldToNew);
+    heOrientArr = permuted(heOrientArr, heNewToOld);
+    heVertOutNextArr = permutedRenumbered(heVertOutNextArr, heNewToOld, heOldToNew);
+    heVertInNextArr = permutedRenumbered(heVertInNextArr, heNewToOld, heOldToNew);
+  }
+  runCallbacks(halfedgePermuteCallbackList, heNewToOld);
+
   if (useImplicitTwinFlag) {
-    std::vector<size_t> edgeNewToOld(newToOld.size() / 2);
-    for (size_t e = 0; e < edgeNewToOld.size(); e++) edgeNewToOld[e] = newToOld[2 * e] / 2;
+    std::vector<size_t> edgeNewToOld(heNewToOld.size() / 2);
+    for (size_t e = 0; e < edgeNewToOld.size(); e++) edgeNewToOld[e] = heNewToOld[2 * e] / 2;
     nEdgesCapacityCount = edgeNewToOld.size();
     runCallbacks(edgePermuteCallbackList, edgeNewToOld);
   } else {
-    liveSlots(nEdgesFillCount, [&](size_t e) { return eHalfedgeArr[e] != INVALID_IND; }, newToOld, oldToNew);
-    eHalfedgeArr = permuted(eHalfedgeArr, newToOld);
-    renumber(heEdgeArr, oldToNew);
-    nEdgesCapacityCount = newToOld.size();
-    runCallbacks(edgePermuteCallbackList, newToOld);
+    eHalfedgeArr = permutedRenumbered(eHalfedgeArr, eNewToOld, heOldToNew);
+    nEdgesCapacityCount = eNewToOld.size();
+    runCallbacks(edgePermuteCallbackList, eNewToOld);
   }
 
-  // Faces, then boundary loops: the faces take slots [0, F), the loops [F, F + B) in their old
-  // slot order, so loop indices (slot size − 1 − bl) keep their relative order.
   {
-    const size_t oldSize = fHalfedgeArr.size(), firstLoopSlot = oldSize - nBoundaryLoopsFillCount;
-    std::vector<size_t> slotNewToOld, slotOldToNew(oldSize, INVALID_IND);
-    for (size_t s = 0; s < oldSize; s++) {
-      if ((s < nFacesFillCount || s >= firstLoopSlot) && fHalfedgeArr[s] != INVALID_IND) {
-        slotOldToNew[s] = slotNewToOld.size();
-        slotNewToOld.push_back(s);
-      }
-    }
-    fHalfedgeArr = permuted(fHalfedgeArr, slotNewToOld);
-    renumber(heFaceArr, slotOldToNew);
+    fHalfedgeArr = permutedRenumbered(fHalfedgeArr, slotNewToOld, heOldToNew);
     const size_t nF = nFacesCount, nBL = nBoundaryLoopsCount;
     std::vector<size_t> faceNewToOld(slotNewToOld.begin(), slotNewToOld.begin() + nF);
     std::vector<size_t> loopNewToOld(nBL);
-    for (size_t j = 0; j < nBL; j++) loopNewToOld[nBL - 1 - j] = oldSize - 1 - slotNewToOld[nF + j];
+    for (size_t j = 0; j < nBL; j++) loopNewToOld[nBL - 1 - j] = oldFaceSlots - 1 - slotNewToOld[nF + j];
     nFacesFillCount = nF;
     nBoundaryLoopsFillCount = nBL;
     runCallbacks(facePermuteCallbackList, faceNewToOld);
     runCallbacks(boundaryLoopPermuteCallbackList, loopNewToOld);
   }
 
-  liveSlots(nVerticesFillCount, [&](size_t v) { return vHalfedgeArr[v] != INVALID_IND; }, newToOld, oldToNew);
-  vHalfedgeArr = permuted(vHalfedgeArr, newToOld);
+  vHalfedgeArr = permutedRenumbered(vHalfedgeArr, vNewToOld, heOldToNew);
   if (!useImplicitTwinFlag) {
-    vHeOutStartArr = permuted(vHeOutStartArr, newToOld);
-    vHeInStartArr = permuted(vHeInStartArr, newToOld);
+    vHeOutStartArr = permutedRenumbered(vHeOutStartArr, vNewToOld, heOldToNew);
+    vHeInStartArr = permutedRenumbered(vHeInStartArr, vNewToOld, heOldToNew);
   }
-  renumber(heVertexArr, oldToNew);
-  runCallbacks(vertexPermuteCallbackList, newToOld);
+  runCallbacks(vertexPermuteCallbackList, vNewToOld);
 
   setFillCountsToCounts();
   modificationTickCount++;

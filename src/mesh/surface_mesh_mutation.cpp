@@ -46,6 +46,21 @@ void requireLive(const SurfaceMesh& mesh, const char* op, E e) {
   }
 }
 
+// True when an edge joins a and b. On M: a's outgoing halfedges by twin().next(), whose twins' tails
+// are a's neighbours (the incoming halfedges connectingEdge() also walks are those twins).
+bool areAdjacent(SurfaceMesh& mesh, Vertex a, Vertex b) {
+  if (!mesh.usesImplicitTwin()) return mesh.connectingEdge(a, b) != Edge();
+  const std::vector<size_t>& next = mesh.rawHalfedgeNext();
+  const std::vector<size_t>& tail = mesh.rawHalfedgeVertex();
+  const size_t start = mesh.rawVertexHalfedge()[a.getIndex()];
+  size_t h = start;
+  do {
+    if (tail[h ^ 1] == b.getIndex()) return true;
+    h = next[h ^ 1];
+  } while (h != start);
+  return false;
+}
+
 std::runtime_error generalMeshOnly(const std::string& call, const std::string& why) {
   return std::runtime_error(call + ": " + why + " (use a general SurfaceMesh)");
 }
@@ -97,7 +112,7 @@ bool SurfaceMesh::flip(Edge e, bool preventSelfEdges) {
   // The vertices opposite the edge, whatever the faces' orientations. preventSelfEdges refuses an
   // edge c–d that exists already (the reference's test) or would be a loop (c == d).
   const Vertex c = a3.vertex(), d = b3.vertex();
-  if (preventSelfEdges && (c == d || connectingEdge(c, d) != Edge())) return false;
+  if (preventSelfEdges && (c == d || areAdjacent(*this, c, d))) return false;
 
   // A loop edge (a == b, from an earlier flip without preventSelfEdges) has no direction: both its
   // halfedges count as aligned, and inverting a face cannot change that, so it is flipped as if its
