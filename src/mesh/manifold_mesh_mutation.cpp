@@ -292,26 +292,15 @@ std::vector<Face> ManifoldSurfaceMesh::triangulate(Face f) {
 
   // The sides s_0 .. s_{k-1} from f.halfedge(), tails v_0 .. v_{k-1} (on the stack for the usual
   // small degrees).
+  const size_t first = fHalfedgeArr[f.getIndex()];
+  size_t k = 1;
+  for (size_t h = heNextArr[first]; h != first; h = heNextArr[h]) k++;
   constexpr size_t kInline = 16;
   size_t inlineSides[kInline];
-  std::vector<size_t> heapSides;
-  size_t* sides = inlineSides;
-  const size_t first = fHalfedgeArr[f.getIndex()];
-  size_t k = 0;
-  for (size_t h = first;; h = heNextArr[h]) {
-    if (k == kInline) {
-      heapSides.assign(inlineSides, inlineSides + kInline);
-      sides = nullptr;
-    }
-    if (sides == nullptr) {
-      heapSides.push_back(h);
-    } else {
-      sides[k] = h;
-    }
-    k++;
-    if (heNextArr[h] == first) break;
-  }
-  if (sides == nullptr) sides = heapSides.data();
+  std::vector<size_t> heapSides(k > kInline ? k : 0);
+  size_t* sides = k > kInline ? heapSides.data() : inlineSides;
+  sides[0] = first;
+  for (size_t i = 1; i < k; i++) sides[i] = heNextArr[sides[i - 1]];
   const size_t v0 = heVertexArr[sides[0]];
   // Every diagonal leaves v_0: it must not come round again (a degenerate face).
   for (size_t i = 2; i + 1 < k; i++) {

@@ -148,7 +148,9 @@ Halfedge SurfaceMesh::getNewHalfedge(bool isInterior) {
   if (useImplicitTwinFlag) throw std::logic_error("getNewHalfedge: a manifold mesh creates halfedges in twin pairs");
   if (nHalfedgesFillCount == heNextArr.size()) {
     const size_t capacity = grownCapacity(heNextArr.size());
-    growTo(heOrientArr, capacity, char(0)); // first: a failure below cuts the others back to heNextArr's size
+    // heOrientArr first: when a growth below fails, the others are cut back and it alone stays
+    // longer, beyond every index in use.
+    growTo(heOrientArr, capacity, char(0));
     growAllTo({&heNextArr, &heVertexArr, &heFaceArr, &heEdgeArr, &heSiblingArr, &heVertOutNextArr, &heVertInNextArr},
               capacity);
     runCallbacks(halfedgeExpandCallbackList, capacity);
