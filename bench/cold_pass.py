@@ -9,8 +9,9 @@ Each run is a fresh process: meshq_cold_pass, then gc_cold_pass, then meshq_cold
 the result sizes meshq's run printed, alternating in that order --runs times, so load that comes
 and goes hits all three alike. Prints the medians over the runs of the wall-clock and process CPU
 times (user + sys, all threads) of the load, of the whole pass and of every single cold require,
-their ratios (geometry-central's time over meshq's), meshq's pass as a multiple of the floor, and
-the peak resident sizes. --threads is meshq's and the floor's thread count (0: the library's
+their ratios (geometry-central's time over meshq's), meshq's pass as a multiple of the floor, the
+floor of each require (its result bytes alone, allocated and written on fresh pages) and the peak
+resident sizes. --threads is meshq's and the floor's thread count (0: the library's
 default, all cores); geometry-central is single-threaded. --out keeps every run's JSON, one a line;
 --report prints the tables of such a file without running anything.
 """
@@ -135,15 +136,20 @@ def main():
         fmt(ratio(wall["meshq"]["peak_rss_mb"], wall.get(gc, {}).get("peak_rss_mb"))) + " (meshq / gc)", "", "", "",
         fmt(wall["floor"]["peak_rss_mb"]), "", "")
     print()
-    row("cold require", "meshq wall", "gc wall", "ratio", "meshq CPU", "gc CPU", "CPU ratio", "result MB")
+    # The floor of a require: allocating and writing its result bytes on fresh pages, nothing else.
+    # gc / floor is the largest ratio a require whose results land on fresh pages can reach.
+    row("cold require", "meshq wall", "gc wall", "ratio", "meshq CPU", "gc CPU", "CPU ratio", "result MB",
+        "floor wall", "floor CPU", "gc / floor CPU")
     if args.markdown:
-        row(*["---"] + ["--:"] * 7)
-    for q in first["quantities"]:
-        name = q["name"]
+        row(*["---"] + ["--:"] * 10)
+    for i, q in enumerate(first["quantities"]):
+        name, buffer = q["name"], "buffer %d" % i
+        floor_cpu = cpu["floor"].get(buffer)
         row(name, fmt(wall["meshq"][name]), fmt(wall.get(gc, {}).get(name)),
             fmt(ratio(wall.get(gc, {}).get(name), wall["meshq"][name])), fmt(cpu["meshq"][name]),
             fmt(cpu.get(gc, {}).get(name)), fmt(ratio(cpu.get(gc, {}).get(name), cpu["meshq"][name])),
-            fmt(q["result_bytes"] / 2 ** 20))
+            fmt(q["result_bytes"] / 2 ** 20), fmt(wall["floor"].get(buffer)), fmt(floor_cpu),
+            fmt(ratio(cpu.get(gc, {}).get(name), floor_cpu)))
 
 
 if __name__ == "__main__":

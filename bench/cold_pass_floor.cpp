@@ -7,7 +7,8 @@
 // first-touches its own half), keeping every buffer until the end as the pass keeps its results.
 // No mesh and no geometry (only meshq's huge-page advice): the cost is page faults, the kernel's
 // page zeroing and the writes. Prints one JSON object with the wall-clock and process CPU times
-// and the peak resident size.
+// of the whole and of each buffer (in the order of the byte counts: the floor of each cold
+// require), and the peak resident size.
 
 #include "geometrycentral/utilities/memory_advice.h"
 
@@ -18,6 +19,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -52,8 +54,11 @@ int main(int argc, char** argv) {
   const double cpuStart = cpuMs();
   const auto start = std::chrono::steady_clock::now();
   std::vector<double*> buffers;
+  std::vector<std::pair<double, double>> each; // (wall, CPU) ms of each buffer
   size_t total = 0;
   for (size_t bytes : sizes) {
+    const double bufferCpuStart = cpuMs();
+    const auto bufferStart = std::chrono::steady_clock::now();
     const size_t n = bytes / sizeof(double);
     double* data = static_cast<double*>(std::malloc(n * sizeof(double) + 1));
     if (data == nullptr) {
@@ -66,6 +71,8 @@ int main(int argc, char** argv) {
     for (long long i = 0; i < (long long)n; i++) data[i] = value;
     buffers.push_back(data);
     total += n * sizeof(double);
+    each.emplace_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - bufferStart).count(),
+                      cpuMs() - bufferCpuStart);
   }
   const auto end = std::chrono::steady_clock::now();
   const double cpuEnd = cpuMs();
@@ -78,7 +85,12 @@ int main(int argc, char** argv) {
   std::cout << "{\"implementation\": \"floor\", \"threads\": " << omp_get_max_threads()
             << ", \"pass\": {\"wall_ms\": " << std::chrono::duration<double, std::milli>(end - start).count()
             << ", \"cpu_ms\": " << cpuEnd - cpuStart << ", \"result_bytes\": " << total
-            << "}, \"peak_rss_mb\": " << usage.ru_maxrss / 1024. << ", \"check\": " << check << "}" << std::endl;
+            << "}, \"peak_rss_mb\": " << usage.ru_maxrss / 1024. << ", \"check\": " << check << ", \"quantities\": [";
+  for (size_t i = 0; i < each.size(); i++) {
+    std::cout << (i ? ", " : "") << "{\"name\": \"buffer " << i << "\", \"wall_ms\": " << each[i].first
+              << ", \"cpu_ms\": " << each[i].second << ", \"result_bytes\": " << sizes[i] << "}";
+  }
+  std::cout << "]}" << std::endl;
   for (double* data : buffers) std::free(data);
   return 0;
 }
