@@ -7,6 +7,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <functional>
+#include <memory>
+#include <vector>
 
 using namespace geometrycentral;
 using namespace geometrycentral::surface;
@@ -71,6 +75,55 @@ TEST(ExtrinsicOverrides, EdgeLengthsAreDistancesAndExteriorCotanWeightsZero) {
     EXPECT_EQ(g.edgeLengths[e], (g.inputVertexPositions[e.firstVertex()] - g.inputVertexPositions[e.secondVertex()]).norm());
   }
   for (Halfedge h : s.mesh->exteriorHalfedges()) EXPECT_EQ(g.halfedgeCotanWeights[h], 0.);
+}
+
+// Edge cotan weights on a manifold mesh whose halfedge weights are already computed are their
+// pairwise sums, taken from the held quantity: the same bits as a fresh geometry's, which sums a
+// scratch copy of the same halfedge weights.
+TEST(ExtrinsicOverrides, EdgeCotanWeightsFromHeldHalfedgeWeightsAreTheSameBits) {
+  for (const TestMesh& m : {icosphere(2), cylinder(1., 2., 8, 3), heightField(6, 5, wavyHeight)}) {
+    MeshAndGeometry held = build(m, true), fresh = build(m, true);
+    held.geometry->requireHalfedgeCotanWeights();
+    held.geometry->requireEdgeCotanWeights();
+    fresh.geometry->requireEdgeCotanWeights();
+    const VertexPositionGeometry& g = *held.geometry;
+    for (Edge e : held.mesh->edges()) {
+      const double a = g.edgeCotanWeights[e], b = fresh.geometry->edgeCotanWeights[e.getIndex()];
+      EXPECT_EQ(std::memcmp(&a, &b, sizeof(double)), 0) << e << ": " << a << " against " << b;
+      EXPECT_EQ(a, g.halfedgeCotanWeights[e.halfedge()] + g.halfedgeCotanWeights[e.halfedge().twin()]) << e;
+    }
+  }
+}
+
+// Corner angles, scaled corner angles (position and edge-length geometries) and halfedge cotan
+// weights fill an uninitialised buffer: the slots of exterior halfedges must still hold +0, as in
+// a zero-filled buffer. The buffers' memory is first poisoned (a freed block of the same size,
+// which the allocator hands out again), so a slot left unwritten shows.
+TEST(ExtrinsicOverrides, ExteriorCornerAndHalfedgeSlotsHoldZero) {
+  MeshAndGeometry s = build(cylinder(1., 2., 8, 3), true);
+  VertexPositionGeometry& g = *s.geometry;
+  std::unique_ptr<EdgeLengthGeometry> elg = edgeLengthTwin(g);
+  const size_t nSlots = s.mesh->nHalfedgesCapacity();
+  auto poisonThen = [nSlots](const std::function<void()>& require) {
+    { std::vector<double> poison(nSlots, -1.25); }
+    require();
+  };
+  poisonThen([&] { g.requireCornerAngles(); });
+  poisonThen([&] { g.requireCornerScaledAngles(); });
+  poisonThen([&] { g.requireHalfedgeCotanWeights(); });
+  poisonThen([&] { elg->requireCornerAngles(); });
+  poisonThen([&] { elg->requireCornerScaledAngles(); });
+  size_t nExterior = 0;
+  for (Halfedge h : s.mesh->exteriorHalfedges()) {
+    nExterior++;
+    for (const double* values : {g.cornerAngles.raw().data(), g.cornerScaledAngles.raw().data(),
+                                 g.halfedgeCotanWeights.raw().data(), elg->cornerAngles.raw().data(),
+                                 elg->cornerScaledAngles.raw().data()}) {
+      const double zero = 0., value = values[h.getIndex()];
+      EXPECT_EQ(std::memcmp(&value, &zero, sizeof(double)), 0) << h << ": " << value;
+    }
+  }
+  EXPECT_EQ(nExterior, 16u); // two boundary circles of 8 edges
 }
 
 TEST(ExtrinsicOverrides, AreasAndAnglesWorkOnPolygons) {

@@ -5,6 +5,7 @@
 
 #include "geometrycentral/surface/embedded_geometry_interface.h"
 
+#include "geometry/exterior_slots.h"
 #include "geometry/kernels/dihedral_angles.h"
 #include "geometry/kernels/embedded_cotan_weights.h"
 #include "geometry/kernels/embedded_lengths_areas_angles.h"
@@ -40,18 +41,23 @@ void EmbeddedGeometryInterface::computeFaceAreas() {
   faceAreasFromPositions(MeshView(mesh), vertexPositions.raw().data(), faceAreas.raw().data());
 }
 
+// The kernel writes the interior corners; the exterior slots (manifold boundary) get 0 here, the
+// value they have in a zero-filled CornerData, without a pass over the whole fresh array first.
 void EmbeddedGeometryInterface::computeCornerAngles() {
+  MeshView view(mesh);
   vertexPositionsQ.ensureHave();
-  cornerAngles = CornerData<double>(mesh);
-  cornerAnglesFromPositions(MeshView(mesh), vertexPositions.raw().data(), cornerAngles.raw().data());
+  cornerAngles = CornerData<double>(mesh, CornerData<double>::Uninitialized{});
+  cornerAnglesFromPositions(view, vertexPositions.raw().data(), cornerAngles.raw().data());
+  zeroExteriorSlots(view, cornerAngles.raw().data());
 }
 
 void EmbeddedGeometryInterface::computeHalfedgeCotanWeights() {
   MeshView view(mesh);
   requireTriangular(view, "halfedgeCotanWeights");
   vertexPositionsQ.ensureHave();
-  halfedgeCotanWeights = HalfedgeData<double>(mesh, 0.); // exterior halfedges: 0
+  halfedgeCotanWeights = HalfedgeData<double>(mesh, HalfedgeData<double>::Uninitialized{});
   halfedgeCotanWeightsFromPositions(view, vertexPositions.raw().data(), halfedgeCotanWeights.raw().data());
+  zeroExteriorSlots(view, halfedgeCotanWeights.raw().data()); // exterior halfedges: 0
 }
 
 void EmbeddedGeometryInterface::computeEdgeCotanWeights() {
@@ -59,6 +65,13 @@ void EmbeddedGeometryInterface::computeEdgeCotanWeights() {
   requireTriangular(view, "edgeCotanWeights");
   vertexPositionsQ.ensureHave();
   edgeCotanWeights = EdgeData<double>(mesh, EdgeData<double>::Uninitialized{});
+  // On a manifold mesh whose halfedge weights are already computed (required earlier), their
+  // pairwise sums: the same bits as from the positions, without the kernel's scratch array of
+  // halfedge weights (8 bytes per halfedge of fresh memory) or a second pass over the faces.
+  if (view.implicitTwin && halfedgeCotanWeightsQ.computed) {
+    edgeCotanWeightsFromHalfedgeWeights(view, halfedgeCotanWeights.raw().data(), edgeCotanWeights.raw().data());
+    return;
+  }
   edgeCotanWeightsFromPositions(view, vertexPositions.raw().data(), edgeCotanWeights.raw().data());
 }
 
@@ -95,7 +108,7 @@ void EmbeddedGeometryInterface::computeVertexTangentBasis() {
   vertexNormalsQ.ensureHave();
   halfedgeVectorsInVertexQ.ensureHave();
   cornerScaledAnglesQ.ensureHave();
-  vertexTangentBasis = VertexData<TangentBasis>(mesh);
+  vertexTangentBasis = VertexData<TangentBasis>(mesh, VertexData<TangentBasis>::Uninitialized{}); // kernel zeroes
   vertexTangentBasesFromVertexVectors(MeshView(mesh), vertexPositions.raw().data(), vertexNormals.raw().data(),
                                       halfedgeVectorsInVertex.raw().data(), cornerScaledAngles.raw().data(),
                                       vertexTangentBasis.raw().data());

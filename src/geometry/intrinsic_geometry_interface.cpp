@@ -4,6 +4,7 @@
 
 #include "geometrycentral/surface/intrinsic_geometry_interface.h"
 
+#include "geometry/exterior_slots.h"
 #include "geometry/kernels/angle_defect_curvatures.h"
 #include "geometry/kernels/intrinsic_lengths_areas_angles.h"
 #include "geometry/kernels/vertex_angle_area_sums.h"
@@ -40,8 +41,9 @@ void IntrinsicGeometryInterface::computeCornerAngles() {
   MeshView view(mesh);
   requireTriangular(view, "cornerAngles");
   edgeLengthsQ.ensureHave();
-  cornerAngles = CornerData<double>(mesh);
+  cornerAngles = CornerData<double>(mesh, CornerData<double>::Uninitialized{});
   cornerAnglesFromLengths(view, edgeLengths.raw().data(), cornerAngles.raw().data());
+  zeroExteriorSlots(view, cornerAngles.raw().data()); // as in a zero-filled CornerData
 }
 
 void IntrinsicGeometryInterface::computeVertexAngleSums() {
@@ -54,9 +56,10 @@ void IntrinsicGeometryInterface::computeCornerScaledAngles() {
   cornerAnglesQ.ensureHave();
   vertexAngleSumsQ.ensureHave();
   MeshView view(mesh);
-  cornerScaledAngles = CornerData<double>(mesh);
+  cornerScaledAngles = CornerData<double>(mesh, CornerData<double>::Uninitialized{});
   cornerScaledAnglesFromAngleSums(view, cornerAngles.raw().data(), vertexAngleSums.raw().data(),
                                   vertexBoundaryFlags(view).data(), cornerScaledAngles.raw().data());
+  zeroExteriorSlots(view, cornerScaledAngles.raw().data()); // as in a zero-filled CornerData
 }
 
 void IntrinsicGeometryInterface::computeHalfedgeCotanWeights() {

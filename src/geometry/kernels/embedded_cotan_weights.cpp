@@ -1,4 +1,5 @@
 #include "geometry/kernels/embedded_cotan_weights.h"
+#include "geometry/exterior_slots.h"
 #include "mesh/triangle_gather.h"
 #include "utilities/fresh_buffer.h"
 #include "utilities/parallel_for.h"
@@ -26,7 +27,11 @@ void edgeCotanWeightsFromPositions(const MeshView& m, const Vector3* positions, 
   // 0, then added in pairs: w_2e + w_2e+1 is the same number in either order.
   FreshBuffer<double> halfedgeWeights = allocateFresh<double>(m.nHalfedges);
   halfedgeCotanWeightsFromPositions(m, positions, halfedgeWeights.get());
-  forEachExteriorHalfedge(m, [&](size_t h) { halfedgeWeights[h] = 0.; });
+  zeroExteriorSlots(m, halfedgeWeights.get());
+  edgeCotanWeightsFromHalfedgeWeights(m, halfedgeWeights.get(), edgeWeights);
+}
+
+void edgeCotanWeightsFromHalfedgeWeights(const MeshView& m, const double* halfedgeWeights, double* edgeWeights) {
   MESHQ_PARALLEL_FOR(m.nEdges)
   for (size_t e = 0; e < m.nEdges; e++) edgeWeights[e] = halfedgeWeights[2 * e] + halfedgeWeights[2 * e + 1];
 }

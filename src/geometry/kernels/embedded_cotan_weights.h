@@ -45,6 +45,11 @@ inline double edgeCotanWeightAt(const MeshView& m, const Vector3* p, size_t e) {
 // halfedges only (face by face, each corner's position loaded once); exterior ones keep their value.
 void halfedgeCotanWeightsFromPositions(const MeshView& m, const Vector3* positions, double* halfedgeWeights);
 void edgeCotanWeightsFromPositions(const MeshView& m, const Vector3* positions, double* edgeWeights);
+// Manifold meshes only (edge e is halfedges 2e and 2e + 1): edgeWeights[e] = w_2e + w_2e+1, the
+// halfedge weights of halfedgeCotanWeightsFromPositions with 0 on exterior halfedges (the
+// halfedgeCotanWeights quantity). edgeCotanWeightsFromPositions adds the same numbers in the same
+// order, so both give the same bits.
+void edgeCotanWeightsFromHalfedgeWeights(const MeshView& m, const double* halfedgeWeights, double* edgeWeights);
 
 } // namespace surface
 } // namespace geometrycentral
