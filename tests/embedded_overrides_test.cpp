@@ -105,7 +105,10 @@ TEST(ExtrinsicOverrides, ExteriorCornerAndHalfedgeSlotsHoldZero) {
   std::unique_ptr<EdgeLengthGeometry> elg = edgeLengthTwin(g);
   const size_t nSlots = s.mesh->nHalfedgesCapacity();
   auto poisonThen = [nSlots](const std::function<void()>& require) {
-    { std::vector<double> poison(nSlots, -1.25); }
+    {
+      std::vector<double> poison(nSlots, -1.25);
+      __asm__ __volatile__("" : : "r"(poison.data()) : "memory"); // the writes happen: freed poisoned
+    }
     require();
   };
   poisonThen([&] { g.requireCornerAngles(); });
