@@ -3,10 +3,12 @@
 // L·1 = 0, non-positive off-diagonals, PSD, positive mass summing to the area — the Delaunay
 // condition after flipping, the cover's topology, identities with the plain and intrinsic
 // Delaunay cotan Laplacians, agreement of the flip kernel with a loop of SurfaceMesh::flip written
-// here independently, eigenvalue convergence on sliver-filled spheres and tori, degenerate input,
+// here independently, eigenvalue convergence on sliver-filled and on badly connected spheres and
+// tori (against the plain cotan Laplacian on the latter), degenerate input,
 // errors, and thread-count independence.
 
 #include "geometrycentral/surface/intrinsic_mollification.h"
+#include "geometrycentral/numerical/linear_solvers.h"
 #include "geometrycentral/surface/edge_length_geometry.h"
 #include "geometrycentral/surface/meshio.h"
 #include "geometrycentral/surface/simple_idt.h"
@@ -18,9 +20,11 @@
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <deque>
+#include <iostream>
 #include <random>
 #include <sstream>
 #include <string>
@@ -249,7 +253,8 @@ Eigen::VectorXd heatStep(const SparseMatrix<double>& L, const SparseMatrix<doubl
 // plain cotan Laplacian of the same triangles has negative weights and a heat step with negative
 // temperatures. (Both spectra are P1 finite-element spectra of the same polyhedral surface; on
 // these meshes they are about equally accurate, within ±20% of each other's error, so the test
-// does not ask the tufted one to be closer: its gain is positivity.)
+// does not ask the tufted one to be closer: its gain is positivity. The BadlyConnected* tests below
+// compare accuracy on meshes whose sampling is good and only the connectivity is bad.)
 void expectSliverSurfaceBehaviour(SurfaceMesh& mesh, VertexPositionGeometry& geom, const std::string& label) {
   geom.requireCotanLaplacian();
   geom.requireVertexLumpedMassMatrix();
@@ -307,6 +312,203 @@ TEST(RobustTuftedLaplacian, SliverTorusEigenvaluesConverge) {
     if (n == 8) expectSliverSurfaceBehaviour(*mesh, *geom, "torus");
   }
   EXPECT_LT(previous, 0.05);
+}
+
+// ---- Eigenvalues on well-sampled surfaces with bad connectivity (issue 19, "Analytic").
+//
+// What the intrinsic Delaunay / tufted Laplacian repairs is the connectivity, not the sampling: on
+// a fixed vertex set and a fixed (intrinsic) metric, the Delaunay triangulation minimises the
+// Dirichlet energy of every piecewise-linear interpolant (Rippa, "Minimal roughness property of the
+// Delaunay triangulation", CAGD 1990; Bobenko & Springborn 2007 for intrinsic metrics). The meshes
+// below therefore keep every vertex exactly on the surface and a good sampling (an icosphere; a
+// torus grid) and spoil only the connectivity: edges are visited in a seeded random order and each
+// is flipped on the mesh (extrinsically: the new edge is the chord between the two opposite
+// vertices) when its diamond is untouched by an earlier flip and the flipped edge's cotan weight
+// ½(cot α + cot β) would be ≤ −0.25 (with equal opposite angles: each ≥ 104°; on the icosphere the
+// flipped weight is about cot 120° ≈ −0.58). About one edge in seven is flipped, each a chord
+// between two obtuse triangles with a negative cotan weight.
+//
+// The eigenvalues are compared in two ways (the first N eigenvalues, N = 16 on the sphere and 15 on
+// the torus so that no cluster of equal eigenvalues is cut; error Σ_{i=1}^{N−1} |λ_i − λ_i^exact| /
+// λ_i^exact):
+//  - The tufted Laplacian's own pair (L, lumped M): converges to the exact eigenvalues, about 4×
+//    closer at each halving of h (asserted: < 0.35× the previous level's error). It is NOT closer
+//    than the plain cotan Laplacian with its lumped mass on these meshes, and the test does not
+//    claim it: mass lumping moves P1 eigenvalues down (on the good icosphere all 15 are 0.5–1.4%
+//    low), the bad connectivity's extra stiffness moves the cotan ones up, and the two errors
+//    partly cancel (icosphere 3: cotan 0.120, tufted 0.142, the good mesh 0.128).
+//  - The same stiffness matrices with the consistent (Galerkin) mass of their own triangulation
+//    (the extrinsic one for cotan, the intrinsic Delaunay one from flipToDelaunay for tufted): P1
+//    eigenvalues are then Rayleigh–Ritz upper bounds of the polyhedral surface's, and a lower
+//    Dirichlet energy means a smaller error. Asserted margin: the tufted error is < 0.7× the cotan
+//    error on every mesh (measured 0.61–0.64 on the icospheres, 0.44–0.54 on the tori), so the
+//    intrinsic Delaunay connectivity gives back the accuracy the bad connectivity took away.
+TestMesh badlyConnected(const TestMesh& good, unsigned seed) {
+  auto [mesh, geom] = makeManifold(good);
+  const auto& p = geom->vertexPositions;
+  auto cot = [](Vector3 u, Vector3 v) { return dot(u, v) / norm(cross(u, v)); };
+  std::vector<Edge> order;
+  for (Edge e : mesh->edges()) order.push_back(e);
+  std::mt19937 random(seed);
+  for (size_t i = order.size(); i > 1; i--) std::swap(order[i - 1], order[random() % i]); // Fisher–Yates
+  EdgeData<char> touched(*mesh, 0);
+  for (Edge e : order) {
+    const Halfedge h = e.halfedge(), t = h.twin();
+    const Edge diamond[5] = {e, h.next().edge(), h.next().next().edge(), t.next().edge(), t.next().next().edge()};
+    bool free = true;
+    for (Edge d : diamond) free = free && !touched[d];
+    if (!free) continue;
+    const Vector3 a = p[h.vertex()], b = p[t.vertex()], c = p[h.next().next().vertex()], d = p[t.next().next().vertex()];
+    if (0.5 * (cot(c - a, d - a) + cot(c - b, d - b)) > -0.25) continue;
+    if (!mesh->flip(e, false)) continue;
+    for (Edge n : diamond) touched[n] = 1;
+  }
+  return TestMesh{mesh->getFaceVertexList(), good.positions};
+}
+
+// The consistent (Galerkin) P1 mass matrix of a triangle mesh with these lengths: M_ij = Σ A_f/12
+// over the faces containing i and j, M_ii = Σ A_f/6 over the faces at i.
+SparseMatrix<double> galerkinMassMatrix(SurfaceMesh& mesh, const EdgeData<double>& lengths) {
+  EdgeLengthGeometry geometry(mesh, lengths);
+  geometry.requireFaceAreas();
+  VertexData<size_t> index = mesh.getVertexIndices();
+  std::vector<Eigen::Triplet<double>> entries;
+  for (Face f : mesh.faces()) {
+    for (Vertex i : f.adjacentVertices()) {
+      for (Vertex j : f.adjacentVertices()) {
+        entries.emplace_back(index[i], index[j], geometry.faceAreas[f] / (i == j ? 6. : 12.));
+      }
+    }
+  }
+  SparseMatrix<double> M(mesh.nVertices(), mesh.nVertices());
+  M.setFromTriplets(entries.begin(), entries.end());
+  return M;
+}
+
+// The smallest `count` eigenvalues of L u = λ M u by the library's block inverse iteration on the
+// positive definite L + M (shift 1), each the Rayleigh quotient of its M-orthonormal Ritz vector.
+std::vector<double> smallestEigenvaluesSparse(const SparseMatrix<double>& L, const SparseMatrix<double>& M,
+                                              size_t count) {
+  SparseMatrix<double> shifted = L + M, mass = M;
+  std::vector<Vector<double>> vectors = smallestKEigenvectorsPositiveDefinite(shifted, mass, count, 60);
+  std::vector<double> values;
+  for (const Vector<double>& v : vectors) values.push_back(v.dot(L * v) / v.dot(M * v));
+  return values;
+}
+
+// Σ_{i=1}^{n-1} |λ_i − λ_i^exact| / λ_i^exact (λ_0 = 0 left out).
+double summedRelativeError(const std::vector<double>& computed, const std::vector<double>& exact) {
+  double error = 0.;
+  for (size_t i = 1; i < exact.size(); i++) error += std::fabs(computed[i] - exact[i]) / exact[i];
+  return error;
+}
+
+// The number of edges ij whose weight −L_ij is below −tolerance.
+size_t countNegativeWeights(const SparseMatrix<double>& L, double tolerance = 0.) {
+  size_t count = 0;
+  for (int k = 0; k < L.outerSize(); k++) {
+    for (SparseMatrix<double>::InnerIterator it(L, k); it; ++it) count += it.row() < it.col() && it.value() > tolerance;
+  }
+  return count;
+}
+
+struct SpectrumErrors {
+  double cotanLumped, tuftedLumped, cotanGalerkin, tuftedGalerkin;
+};
+
+// The summed relative errors of the first exact.size() eigenvalues of the plain cotan Laplacian and
+// of the tufted Laplacian (no mollification: these meshes have no degenerate triangle) of `test`,
+// with lumped and with consistent masses (above). The cotan Laplacian must have at least
+// minNegative negative weights, the tufted one none (beyond the Delaunay tolerance, as in
+// expectRobustOperator).
+SpectrumErrors spectrumErrors(const TestMesh& test, const std::vector<double>& exact, size_t minNegative,
+                              const std::string& label) {
+  auto [mesh, geom] = makeGeneral(test);
+  geom->requireCotanLaplacian();
+  geom->requireVertexLumpedMassMatrix();
+  geom->requireEdgeLengths();
+  auto [L, M] = buildTuftedLaplacian(*mesh, *geom, 0.);
+  EXPECT_GE(countNegativeWeights(geom->cotanLaplacian), minNegative) << label;
+  EXPECT_EQ(countNegativeWeights(L, 1e-5), 0u) << label;
+  std::unique_ptr<SurfaceMesh> delaunay = mesh->copy();
+  EdgeData<double> delaunayLengths = geom->edgeLengths.reinterpretTo(*delaunay);
+  flipToDelaunay(*delaunay, delaunayLengths);
+  const SparseMatrix<double>& cotan = geom->cotanLaplacian;
+  const size_t n = exact.size();
+  const SpectrumErrors errors{
+      summedRelativeError(smallestEigenvaluesSparse(cotan, geom->vertexLumpedMassMatrix, n), exact),
+      summedRelativeError(smallestEigenvaluesSparse(L, M, n), exact),
+      summedRelativeError(smallestEigenvaluesSparse(cotan, galerkinMassMatrix(*mesh, geom->edgeLengths), n), exact),
+      summedRelativeError(smallestEigenvaluesSparse(L, galerkinMassMatrix(*delaunay, delaunayLengths), n), exact)};
+  std::cout << "[ info     ] " << label << " (" << mesh->nVertices() << " vertices): summed relative error of "
+            << n - 1 << " eigenvalues, lumped mass: cotan " << errors.cotanLumped << ", tufted " << errors.tuftedLumped
+            << "; consistent mass: cotan " << errors.cotanGalerkin << ", tufted " << errors.tuftedGalerkin << "\n";
+  return errors;
+}
+
+// The first `count` eigenvalues of the Laplace–Beltrami operator of the torus of revolution
+// x = ((R + r cos v) cos u, (R + r cos v) sin u, r sin v), from its separation of variables: with
+// ρ = R + r cos v, f = e^{imu} g(v) is an eigenfunction when −(ρ g′)′ + (m² r²/ρ) g = λ r² ρ g
+// (periodic in v), each m ≠ 0 counted twice (cos mu, sin mu). The 1-D problems are solved by the
+// conservative second-order difference scheme (ρ at half steps) on n and 2n points, and Richardson's
+// rule (4λ_2n − λ_n)/3 removes the h² term (error O(h⁴): within 5e-9 relative of the same rule on
+// 512 and 1024 points for the first 17 eigenvalues).
+std::vector<double> torusEigenvalues(double R, double r, size_t count) {
+  auto solve = [&](int n, int m, size_t modes) {
+    const double h = 2 * PI / n;
+    auto rho = [&](double v) { return R + r * std::cos(v); };
+    Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n, n);
+    Eigen::VectorXd s(n); // B^{-1/2}, B = diag(r² ρ_j)
+    for (int j = 0; j < n; j++) {
+      const double v = j * h, plus = rho(v + 0.5 * h) / (h * h), minus = rho(v - 0.5 * h) / (h * h);
+      A(j, j) += plus + minus + m * m * r * r / rho(v);
+      A(j, (j + 1) % n) -= plus;
+      A(j, (j + n - 1) % n) -= minus;
+      s[j] = 1. / (r * std::sqrt(rho(v)));
+    }
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(s.asDiagonal() * A * s.asDiagonal(), Eigen::EigenvaluesOnly);
+    return std::vector<double>(eig.eigenvalues().data(), eig.eigenvalues().data() + modes);
+  };
+  std::vector<double> values;
+  for (int m = 0; m <= 12; m++) {
+    std::vector<double> coarse = solve(128, m, 4), fine = solve(256, m, 4);
+    for (size_t k = 0; k < 4; k++) {
+      const double value = (4. * fine[k] - coarse[k]) / 3.;
+      values.insert(values.end(), m == 0 ? 1 : 2, std::fabs(value) < 1e-9 ? 0. : value);
+    }
+  }
+  std::sort(values.begin(), values.end());
+  values.resize(count);
+  return values;
+}
+
+// The assertions above on three refinement levels of one surface; minNegative(level) is the
+// least number of negative cotan weights the bad connectivity must give.
+void expectBadConnectivityRepaired(const std::vector<TestMesh>& goodLevels, const std::vector<double>& exact,
+                                   const std::string& label) {
+  double previous = INFINITY;
+  for (size_t level = 0; level < goodLevels.size(); level++) {
+    const TestMesh bad = badlyConnected(goodLevels[level], 19);
+    const size_t nEdges = bad.polygons.size() * 3 / 2;
+    const std::string at = label + " level " + std::to_string(level);
+    const SpectrumErrors errors = spectrumErrors(bad, exact, nEdges / 12, at);
+    EXPECT_LT(errors.tuftedLumped, 0.35 * previous) << at << ": the tufted spectrum should converge";
+    EXPECT_LT(errors.tuftedGalerkin, 0.7 * errors.cotanGalerkin) << at;
+    previous = errors.tuftedLumped;
+  }
+}
+
+TEST(RobustTuftedLaplacian, BadlyConnectedSphereEigenvalues) {
+  // Unit sphere: λ = l(l + 1) with multiplicity 2l + 1; the first 16 (l ≤ 3).
+  std::vector<double> exact;
+  for (int l = 0; l <= 3; l++) exact.insert(exact.end(), 2 * l + 1, l * (l + 1.));
+  expectBadConnectivityRepaired({icosphere(2), icosphere(3), icosphere(4)}, exact, "sphere");
+}
+
+TEST(RobustTuftedLaplacian, BadlyConnectedTorusEigenvalues) {
+  const double R = 1., r = 0.4;
+  expectBadConnectivityRepaired({torus(R, r, 20, 10), torus(R, r, 40, 20), torus(R, r, 80, 40)},
+                                torusEigenvalues(R, r, 15), "torus");
 }
 
 // A closed, oriented manifold mesh's cover is two copies of it: the tufted Laplacian is the
