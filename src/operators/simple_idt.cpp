@@ -57,8 +57,7 @@ size_t flipWithHandles(SurfaceMesh& mesh, EdgeData<double>& lengths, DelaunayTes
     const bool disagree = a1.orientation() == b1.orientation();
     const DiamondLengths d{lengths[e], lengths[a2.edge()], lengths[a3.edge()], lengths[(disagree ? b3 : b2).edge()],
                            lengths[(disagree ? b2 : b3).edge()]};
-    if (!diamondShouldFlip(d, test, eps)) continue;
-    const double flippedLength = diamondFlippedLength(d, test);
+    const double flippedLength = diamondFlippedLengthIfNotDelaunay(d, test, eps);
     if (!std::isfinite(flippedLength) || !mesh.flip(e, false)) continue;
     lengths[e] = flippedLength;
     nFlips++;
@@ -89,34 +88,42 @@ size_t flipToDelaunay(SurfaceMesh& mesh, EdgeData<double>& edgeLengths, FlipType
   // 32-bit copies of the connectivity over the raw index space (dead slots are never flipped).
   const size_t* rawNext = mesh.rawHalfedgeNext().data();
   const size_t* rawTail = mesh.rawHalfedgeVertex().data();
-  FreshBuffer<uint32_t> next = allocateFresh<uint32_t>(nHalfedges), tail = allocateFresh<uint32_t>(nHalfedges);
-  MESHQ_PARALLEL_FOR(nHalfedges)
-  for (size_t h = 0; h < nHalfedges; h++) {
-    next[h] = narrow(rawNext[h]);
-    tail[h] = narrow(rawTail[h]);
-  }
   std::vector<uint32_t> flipped;
   size_t nFlips = 0;
   double* lengths = edgeLengths.raw().data();
   if (mesh.usesImplicitTwin()) {
-    // twin = h ^ 1; boundary edges (an exterior halfedge) and dead slots are fixed.
+    // twin = h ^ 1, so every live halfedge is below 2 × nEdges. One pass over the edges copies both
+    // halfedges and marks the edges never flipped: boundary (an exterior halfedge) and dead slots.
+    if (nHalfedges != 2 * nEdges) {
+      throw std::logic_error(std::string(call) + ": a manifold mesh with " + std::to_string(nHalfedges) +
+                             " halfedge slots for " + std::to_string(nEdges) + " edge slots");
+    }
     const size_t* rawFace = mesh.rawHalfedgeFace().data();
     const size_t nFaces = mesh.nFacesCapacity();
+    FreshBuffer<uint32_t> next = allocateFresh<uint32_t>(2 * nEdges), tail = allocateFresh<uint32_t>(2 * nEdges);
     FreshBuffer<char> fixed = allocateFresh<char>(nEdges);
     MESHQ_PARALLEL_FOR(nEdges)
     for (size_t e = 0; e < nEdges; e++) {
-      fixed[e] = rawNext[2 * e] == INVALID_IND || rawFace[2 * e] >= nFaces || rawFace[2 * e + 1] >= nFaces;
+      const size_t h = 2 * e;
+      next[h] = narrow(rawNext[h]);
+      next[h + 1] = narrow(rawNext[h + 1]);
+      tail[h] = narrow(rawTail[h]);
+      tail[h + 1] = narrow(rawTail[h + 1]);
+      fixed[e] = rawNext[h] == INVALID_IND || rawFace[h] >= nFaces || rawFace[h + 1] >= nFaces;
     }
     ImplicitTwinTopology topology{next.get(), tail.get(), fixed.get()};
     nFlips = flipToDelaunayArrays(topology, lengths, nEdges, test, delaunayEPS, &flipped);
   } else {
     // The mesh's own edge and sibling arrays. The kernel's rotation assumes agreeing faces: a
     // two-halfedge edge whose halfedges leave the same vertex (and is no loop) sends the mesh to
-    // the element-handle loop.
+    // the element-handle loop. The same pass makes the 32-bit copies.
     const size_t* rawSibling = mesh.rawHalfedgeSibling().data();
+    FreshBuffer<uint32_t> next = allocateFresh<uint32_t>(nHalfedges), tail = allocateFresh<uint32_t>(nHalfedges);
     bool disagreeing = false;
 #pragma omp parallel for schedule(static) reduction(|| : disagreeing) if (nHalfedges >= kMinParallelIterations)
     for (size_t h = 0; h < nHalfedges; h++) {
+      next[h] = narrow(rawNext[h]);
+      tail[h] = narrow(rawTail[h]);
       if (rawNext[h] == INVALID_IND) continue;
       const size_t s = rawSibling[h];
       if (s == h || rawSibling[s] != h) continue;

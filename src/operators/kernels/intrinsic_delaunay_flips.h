@@ -44,25 +44,24 @@ struct DiamondLengths {
   double ab, bc, ca, ad, db;
 };
 
-inline bool diamondShouldFlip(const DiamondLengths& d, DelaunayTest test, double eps) {
+// The Delaunay test and the flip together: the length of the flipped edge c–d when the edge is
+// not Delaunay, else NaN (so that one isfinite() test says whether to flip). Euclidean: lay the
+// diamond out in the plane with a at the origin and b on the positive x-axis, c above and d below:
+// x_c = (ℓ_ab² + ℓ_ca² − ℓ_bc²)/(2ℓ_ab), y_c = 2A_abc/ℓ_ab (Kahan's area, accurate for needles),
+// likewise for d, and ℓ_cd = |c − d| = hypot((ℓ_ca² − ℓ_bc² − ℓ_ad² + ℓ_db²)/(2ℓ_ab), y_c + y_d); the
+// two areas serve both the cotangents and the layout. Hyperbolic: Ptolemy's relation,
+// ℓ_cd = (ℓ_bc ℓ_ad + ℓ_ca ℓ_db)/ℓ_ab. A non-finite length (ℓ_ab = 0) also means: do not flip.
+inline double diamondFlippedLengthIfNotDelaunay(const DiamondLengths& d, DelaunayTest test, double eps) {
   if (test == DelaunayTest::Hyperbolic) {
     auto term = [](double e, double b, double c) { return -e / (b * c) + b / (c * e) + c / (e * b); };
-    return term(d.ab, d.bc, d.ca) + term(d.ab, d.ad, d.db) < -eps;
+    if (!(term(d.ab, d.bc, d.ca) + term(d.ab, d.ad, d.db) < -eps)) return NAN;
+    return (d.bc * d.ad + d.ca * d.db) / d.ab;
   }
-  const double weight = halfCotanFromLengths(d.ab, d.bc, d.ca, triangleAreaFromLengths(d.ab, d.bc, d.ca)) +
-                        halfCotanFromLengths(d.ab, d.ad, d.db, triangleAreaFromLengths(d.ab, d.ad, d.db));
-  return weight < -eps;
-}
-
-// The length of the flipped edge c–d. Euclidean: lay the diamond out in the plane with a at the
-// origin and b on the positive x-axis, c above and d below: x_c = (ℓ_ab² + ℓ_ca² − ℓ_bc²)/(2ℓ_ab),
-// y_c = 2A_abc/ℓ_ab (Kahan's area, accurate for needles), likewise for d, and ℓ_cd = |c − d| =
-// hypot((ℓ_ca² − ℓ_bc² − ℓ_ad² + ℓ_db²)/(2ℓ_ab), y_c + y_d). Hyperbolic: Ptolemy's relation,
-// ℓ_cd = (ℓ_bc ℓ_ad + ℓ_ca ℓ_db)/ℓ_ab. Non-finite (ℓ_ab = 0) means: do not flip.
-inline double diamondFlippedLength(const DiamondLengths& d, DelaunayTest test) {
-  if (test == DelaunayTest::Hyperbolic) return (d.bc * d.ad + d.ca * d.db) / d.ab;
+  const double areaA = triangleAreaFromLengths(d.ab, d.bc, d.ca), areaB = triangleAreaFromLengths(d.ab, d.ad, d.db);
+  const double weight = halfCotanFromLengths(d.ab, d.bc, d.ca, areaA) + halfCotanFromLengths(d.ab, d.ad, d.db, areaB);
+  if (!(weight < -eps)) return NAN;
   const double dx = (d.ca * d.ca - d.bc * d.bc - d.ad * d.ad + d.db * d.db) / (2. * d.ab);
-  const double dy = 2. * (triangleAreaFromLengths(d.ab, d.bc, d.ca) + triangleAreaFromLengths(d.ab, d.ad, d.db)) / d.ab;
+  const double dy = 2. * (areaA + areaB) / d.ab;
   return std::hypot(dx, dy);
 }
 
@@ -143,8 +142,7 @@ size_t flipToDelaunayArrays(Topology& t, double* lengths, size_t nEdges, Delauna
 
     const uint32_t ea2 = t.edge(a2), ea3 = t.edge(a3), eb2 = t.edge(b2), eb3 = t.edge(b3);
     const DiamondLengths d{lengths[e], lengths[ea2], lengths[ea3], lengths[eb2], lengths[eb3]};
-    if (!diamondShouldFlip(d, test, eps)) continue;
-    const double flippedLength = diamondFlippedLength(d, test);
+    const double flippedLength = diamondFlippedLengthIfNotDelaunay(d, test, eps);
     if (!std::isfinite(flippedLength)) continue;
 
     // (a, b, c) + (b, a, d) -> (c, d, b) through a1, b3, a2 and (d, c, a) through b1, a3, b2.
