@@ -482,8 +482,8 @@ std::vector<double> torusEigenvalues(double R, double r, size_t count) {
   return values;
 }
 
-// The assertions above on three refinement levels of one surface; minNegative(level) is the
-// least number of negative cotan weights the bad connectivity must give.
+// The assertions above on each refinement level of one surface (the tufted error converging from
+// level to level); the bad connectivity must give at least one edge in twelve a negative cotan weight.
 void expectBadConnectivityRepaired(const std::vector<TestMesh>& goodLevels, const std::vector<double>& exact,
                                    const std::string& label) {
   double previous = INFINITY;
