@@ -358,7 +358,8 @@ TestMesh badlyConnected(const TestMesh& good, unsigned seed) {
     bool free = true;
     for (Edge d : diamond) free = free && !touched[d];
     if (!free) continue;
-    const Vector3 a = p[h.vertex()], b = p[t.vertex()], c = p[h.next().next().vertex()], d = p[t.next().next().vertex()];
+    const Vector3 a = p[h.vertex()], b = p[t.vertex()], c = p[h.next().next().vertex()],
+                  d = p[t.next().next().vertex()];
     if (0.5 * (cot(c - a, d - a) + cot(c - b, d - b)) > -0.25) continue;
     if (!mesh->flip(e, false)) continue;
     for (Edge n : diamond) touched[n] = 1;
@@ -440,8 +441,8 @@ SpectrumErrors spectrumErrors(const TestMesh& test, const std::vector<double>& e
       summedRelativeError(smallestEigenvaluesSparse(L, M, n), exact),
       summedRelativeError(smallestEigenvaluesSparse(cotan, galerkinMassMatrix(*mesh, geom->edgeLengths), n), exact),
       summedRelativeError(smallestEigenvaluesSparse(L, galerkinMassMatrix(*delaunay, delaunayLengths), n), exact)};
-  std::cout << "[ info     ] " << label << " (" << mesh->nVertices() << " vertices): summed relative error of "
-            << n - 1 << " eigenvalues, lumped mass: cotan " << errors.cotanLumped << ", tufted " << errors.tuftedLumped
+  std::cout << "[ info     ] " << label << " (" << mesh->nVertices() << " vertices): summed relative error of " << n - 1
+            << " eigenvalues, lumped mass: cotan " << errors.cotanLumped << ", tufted " << errors.tuftedLumped
             << "; consistent mass: cotan " << errors.cotanGalerkin << ", tufted " << errors.tuftedGalerkin << "\n";
   return errors;
 }
