@@ -1,7 +1,6 @@
 #include "bench_meshes.h"
 
 #include <fstream>
-#include <vector>
 
 namespace bench {
 
@@ -20,25 +19,6 @@ std::string meshPath(const std::string& name, const std::string& extension) {
 bool meshFileExists(const std::string& name, const std::string& extension) {
   return std::ifstream(meshPath(name, extension)).good();
 }
-
-namespace {
-
-// Drops the vertices no face uses (as the readers do), so the mesh constructors, which reject
-// them, accept every benchmark mesh.
-void dropUnreferencedVertices(PlainSoup& soup) {
-  std::vector<int> newIndex(soup.nVertices(), -1);
-  for (int v : soup.faceVertex) newIndex[v] = 0;
-  int next = 0;
-  for (size_t v = 0; v < newIndex.size(); v++) {
-    if (newIndex[v] < 0) continue;
-    for (int k = 0; k < 3; k++) soup.xyz[3 * next + k] = soup.xyz[3 * v + k];
-    newIndex[v] = next++;
-  }
-  soup.xyz.resize(3 * static_cast<size_t>(next));
-  for (int& v : soup.faceVertex) v = newIndex[v];
-}
-
-} // namespace
 
 BenchMesh::BenchMesh(const std::string& name_) : name(name_), soup(parseObjPlain(meshPath(name_, ".obj"))) {
   dropUnreferencedVertices(soup);

@@ -6,6 +6,7 @@
 #include <memory>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 namespace bench {
 
@@ -136,6 +137,19 @@ PlainSoup readBinaryPlyPlain(const std::string& path) {
     soup.faceStart.push_back(static_cast<int>(soup.faceVertex.size()));
   }
   return soup;
+}
+
+void dropUnreferencedVertices(PlainSoup& soup) {
+  std::vector<int> newIndex(soup.nVertices(), -1);
+  for (int v : soup.faceVertex) newIndex[v] = 0;
+  int next = 0;
+  for (size_t v = 0; v < newIndex.size(); v++) {
+    if (newIndex[v] < 0) continue;
+    for (int k = 0; k < 3; k++) soup.xyz[3 * next + k] = soup.xyz[3 * v + k];
+    newIndex[v] = next++;
+  }
+  soup.xyz.resize(3 * static_cast<size_t>(next));
+  for (int& v : soup.faceVertex) v = newIndex[v];
 }
 
 } // namespace bench

@@ -29,4 +29,8 @@ PlainSoup parseObjPlain(const std::string& path);
 // face list `property list uchar int vertex_indices`, as bench/obj_to_binary_ply.py writes.
 PlainSoup readBinaryPlyPlain(const std::string& path);
 
+// Drops the vertices no face uses (as the readers do) and renumbers the rest in order, so mesh
+// constructors that reject unreferenced vertices accept every benchmark mesh.
+void dropUnreferencedVertices(PlainSoup& soup);
+
 } // namespace bench
