@@ -94,3 +94,6 @@ if(MESHQ_BENCH_AGAINST_GEOMETRY_CENTRAL)
   target_compile_features(gc_cold_pass PRIVATE cxx_std_17)
   target_link_libraries(gc_cold_pass PRIVATE ${GEOMETRY_CENTRAL_LIBRARY} Eigen3::Eigen Threads::Threads)
 endif()
+
+# ---- The peers (libigl, pmp-library, CGAL, OpenMesh), each only when its option names it.
+add_subdirectory(peers)
