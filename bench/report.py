@@ -4,7 +4,8 @@
     report.py DIR [--allocator default] [--target-mesh spot_4] [--plot OUT.png --plotter BIN]
 
 Prints, for the target mesh: every case with the medians of meshq (1 and 2 threads), the
-bare-array baseline and geometry-central, their ratios and the errors a run reported; the peak
+bare-array baseline and geometry-central, their ratios and the errors a run reported; the cases the
+peers of bench/peers/ have, single-threaded side by side (when their results are there); the peak
 memory; direct against triplet assembly; the scaling with mesh size of a few cases (and a CSV + PNG plot of it); and, when both
 allocator settings were measured, the two side by side.
 """
@@ -96,6 +97,37 @@ def main_table(results, mesh):
     return "\n".join(lines)
 
 
+PEERS = [("gc", "geometry-central"), ("libigl", "libigl"), ("pmp", "pmp-library"), ("cgal", "CGAL"),
+         ("openmesh", "OpenMesh")]
+
+
+def peer_table(results, mesh):
+    """The cases any peer program ran: meshq on 1 thread against each library, also single-threaded;
+    each cell is the library's median and, in parentheses, its time over meshq's."""
+    peer_tags = [tag for tag, _ in PEERS[1:]]
+    keys = sorted((k for k in results if k[1] == mesh and any(t in results[k] for t in peer_tags)),
+                  key=lambda k: (FAMILIES.index(k[0].split("/")[0]) if k[0].split("/")[0] in FAMILIES else 99, k[0]))
+    if not keys:
+        return ""
+    lines = ["| case | meshq 1T ms | " + " | ".join(label + " ms (its time / meshq's)" for _, label in PEERS) + " |",
+             "|---|--:|" + "--:|" * len(PEERS)]
+    for key in keys:
+        row = results[key]
+        meshq = ms(row.get("meshq-1t"))
+        cells = []
+        for tag, _ in PEERS:
+            entry = row.get(tag)
+            if entry is None:
+                cells.append("—")
+            elif "error" in entry:
+                cells.append("error: " + entry["error"][:40])
+            else:
+                t = ms(entry)
+                cells.append("%s (%s×)" % (fmt(t), fmt(t / meshq)) if t and meshq else fmt(t))
+        lines.append("| %s | %s | %s |" % (key[0], fmt(meshq), " | ".join(cells)))
+    return "\n".join(lines)
+
+
 def memory_table(directory):
     path = os.path.join(directory, "memory.jsonl")
     if not os.path.exists(path):
@@ -184,6 +216,9 @@ def main():
     print("## %s, allocator: %s, single-threaded columns in %s time\n"
           % (args.target_mesh, args.allocator, "wall-clock" if args.metric == "wall" else "CPU"))
     print(main_table(results, args.target_mesh) + "\n")
+    peers = peer_table(results, args.target_mesh)
+    if peers:
+        print("## Peers, single-threaded\n\n" + peers + "\n")
     assembly = assembly_table(results, args.target_mesh)
     if assembly:
         print("## Direct against triplet assembly\n\n" + assembly + "\n")

@@ -4,12 +4,15 @@
     run_benchmarks.py --out DIR [--meshes spot_4] [--filter REGEX] [--repetitions 5]
                       [--iterations 1] [--min-time 0.05] [--threads 1,2] [--allocator default|retain|both]
                       [--memory-meshes spot_4,spot_5] [--memory-only] [--build-dir build-bench] [--no-gc]
+                      [--no-peers]
 
 For each allocator setting and each mesh, in this order so the runs interleave: meshq_bench with
-each thread count (bare-array baselines only with 1 thread), then gc_bench. Then, in a fresh
-process per measurement, the peak memory of the memory meshes. Results go to
-DIR/<allocator>/<mesh>.<meshq-1t|meshq-2t|gc>.json and DIR/<allocator>/memory.jsonl; report.py
-turns them into tables. 'retain' runs with
+each thread count (bare-array baselines only with 1 thread), then gc_bench, then the peer programs
+of bench/peers/ that were built (single-threaded, OMP_NUM_THREADS=1) and meshq_peer_checks (one
+repetition: its check values, not its times, are what bench/peers/check_peers.py uses). Then, in a
+fresh process per measurement, the peak memory of the memory meshes. Results go to
+DIR/<allocator>/<mesh>.<tag>.json (tags meshq-1t, meshq-2t, gc, libigl, pmp, cgal, openmesh,
+meshq-checks) and DIR/<allocator>/memory.jsonl; report.py turns them into tables. 'retain' runs with
 GLIBC_TUNABLES=glibc.malloc.mmap_max=0:glibc.malloc.trim_threshold=68719476736 (freed memory stays
 in the heap, so a cold require does not page-fault fresh pages in).
 """
@@ -20,6 +23,8 @@ import subprocess
 import sys
 
 RETAIN = "glibc.malloc.mmap_max=0:glibc.malloc.trim_threshold=68719476736"
+PEERS = [("libigl", "libigl_bench"), ("pmp", "pmp_bench"), ("cgal", "cgal_bench"), ("openmesh", "openmesh_bench"),
+         ("meshq-checks", "meshq_peer_checks")]
 MEMORY_STEPS = ["construct-general", "construct-manifold", "read-manifold", "everything-manifold"]
 
 
@@ -44,6 +49,7 @@ def main():
     parser.add_argument("--allocator", choices=["default", "retain", "both"], default="default")
     parser.add_argument("--memory-meshes", default="")
     parser.add_argument("--no-gc", action="store_true")
+    parser.add_argument("--no-peers", action="store_true", help="leave out the programs of bench/peers/")
     parser.add_argument("--memory-only", action="store_true", help="only the peak-memory probes (memory.jsonl is replaced)")
     args = parser.parse_args()
 
@@ -52,6 +58,8 @@ def main():
     gc_binary = os.path.join(bench_dir, "gc_bench")
     if not args.no_gc and os.path.exists(gc_binary):
         binaries.append(("gc", gc_binary, []))
+    peers = [] if args.no_peers else [(tag, os.path.join(bench_dir, "peers", name)) for tag, name in PEERS
+                                      if os.path.exists(os.path.join(bench_dir, "peers", name))]
     allocators = ["default", "retain"] if args.allocator == "both" else [args.allocator]
 
     for allocator in allocators:
@@ -74,6 +82,21 @@ def main():
                                "--benchmark_out_format=json",
                                "--benchmark_out=" + os.path.join(out, "%s.%s.json" % (mesh, tag))]
                     result = run(command, env, log)
+                    if result.returncode != 0:
+                        print(result.stderr[-2000:], file=sys.stderr)
+                generated = os.path.join(args.build_dir, "tmp", "bench-meshes", mesh + ".obj")
+                mesh_path = generated if os.path.exists(generated) else os.path.join(
+                    os.path.dirname(here), "..", "shared", "meshes", mesh + ".obj")
+                for tag, binary in peers:
+                    repetitions = 1 if tag == "meshq-checks" else args.repetitions
+                    iterations = args.iterations if args.iterations != "0" else "1"  # the peers' count is fixed
+                    command = [binary, "--mesh=" + mesh_path, "--iterations=" + iterations,
+                               "--benchmark_filter=" + args.filter,
+                               "--benchmark_repetitions=%d" % repetitions,
+                               "--benchmark_report_aggregates_only=%s" % ("true" if repetitions > 1 else "false"),
+                               "--benchmark_out_format=json",
+                               "--benchmark_out=" + os.path.join(out, "%s.%s.json" % (mesh, tag))]
+                    result = run(command, dict(env, OMP_NUM_THREADS="1"), log)
                     if result.returncode != 0:
                         print(result.stderr[-2000:], file=sys.stderr)
             if args.memory_meshes:
