@@ -97,23 +97,22 @@ def main_table(results, mesh):
     return "\n".join(lines)
 
 
-PEERS = [("gc", "geometry-central"), ("libigl", "libigl"), ("pmp", "pmp-library"), ("cgal", "CGAL"),
-         ("openmesh", "OpenMesh")]
+PEERS = [("libigl", "libigl"), ("pmp", "pmp-library"), ("cgal", "CGAL"), ("openmesh", "OpenMesh")]
 
 
 def peer_table(results, mesh):
-    """The cases any peer program ran: meshq on 1 thread against each library, also single-threaded;
-    each cell is the library's median and, in parentheses, its time over meshq's."""
-    peer_tags = [tag for tag, _ in PEERS[1:]]
+    """The cases any peer program ran, all from positions and single-threaded: meshq_peer_bench
+    against each peer; each cell is the peer's median and, in parentheses, its time over meshq's."""
+    peer_tags = [tag for tag, _ in PEERS]
     keys = sorted((k for k in results if k[1] == mesh and any(t in results[k] for t in peer_tags)),
                   key=lambda k: (FAMILIES.index(k[0].split("/")[0]) if k[0].split("/")[0] in FAMILIES else 99, k[0]))
     if not keys:
         return ""
-    lines = ["| case | meshq 1T ms | " + " | ".join(label + " ms (its time / meshq's)" for _, label in PEERS) + " |",
+    lines = ["| case | meshq ms | " + " | ".join(label + " ms (its time / meshq's)" for _, label in PEERS) + " |",
              "|---|--:|" + "--:|" * len(PEERS)]
     for key in keys:
         row = results[key]
-        meshq = ms(row.get("meshq-1t"))
+        meshq = ms(row.get("meshq-peer"))
         cells = []
         for tag, _ in PEERS:
             entry = row.get(tag)
@@ -218,7 +217,7 @@ def main():
     print(main_table(results, args.target_mesh) + "\n")
     peers = peer_table(results, args.target_mesh)
     if peers:
-        print("## Peers, single-threaded\n\n" + peers + "\n")
+        print("## Peers, from positions, single-threaded\n\n" + peers + "\n")
     assembly = assembly_table(results, args.target_mesh)
     if assembly:
         print("## Direct against triplet assembly\n\n" + assembly + "\n")

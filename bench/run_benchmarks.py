@@ -8,11 +8,10 @@
 
 For each allocator setting and each mesh, in this order so the runs interleave: meshq_bench with
 each thread count (bare-array baselines only with 1 thread), then gc_bench, then the peer programs
-of bench/peers/ that were built (single-threaded, OMP_NUM_THREADS=1) and meshq_peer_checks (one
-repetition: its check values, not its times, are what bench/peers/check_peers.py uses). Then, in a
-fresh process per measurement, the peak memory of the memory meshes. Results go to
-DIR/<allocator>/<mesh>.<tag>.json (tags meshq-1t, meshq-2t, gc, libigl, pmp, cgal, openmesh,
-meshq-checks) and DIR/<allocator>/memory.jsonl; report.py turns them into tables. 'retain' runs with
+of bench/peers/ that were built and meshq_peer_bench (meshq timed as they time the peers), all
+single-threaded (OMP_NUM_THREADS=1). Then, in a fresh process per measurement, the peak memory of
+the memory meshes. Results go to DIR/<allocator>/<mesh>.<tag>.json (tags meshq-1t, meshq-2t, gc,
+libigl, pmp, cgal, openmesh, meshq-peer) and DIR/<allocator>/memory.jsonl; report.py turns them into tables. 'retain' runs with
 GLIBC_TUNABLES=glibc.malloc.mmap_max=0:glibc.malloc.trim_threshold=68719476736 (freed memory stays
 in the heap, so a cold require does not page-fault fresh pages in).
 """
@@ -24,7 +23,7 @@ import sys
 
 RETAIN = "glibc.malloc.mmap_max=0:glibc.malloc.trim_threshold=68719476736"
 PEERS = [("libigl", "libigl_bench"), ("pmp", "pmp_bench"), ("cgal", "cgal_bench"), ("openmesh", "openmesh_bench"),
-         ("meshq-checks", "meshq_peer_checks")]
+         ("meshq-peer", "meshq_peer_bench")]
 MEMORY_STEPS = ["construct-general", "construct-manifold", "read-manifold", "everything-manifold"]
 
 
@@ -88,12 +87,11 @@ def main():
                 mesh_path = generated if os.path.exists(generated) else os.path.join(
                     os.path.dirname(here), "..", "shared", "meshes", mesh + ".obj")
                 for tag, binary in peers:
-                    repetitions = 1 if tag == "meshq-checks" else args.repetitions
                     iterations = args.iterations if args.iterations != "0" else "1"  # the peers' count is fixed
                     command = [binary, "--mesh=" + mesh_path, "--iterations=" + iterations,
                                "--benchmark_filter=" + args.filter,
-                               "--benchmark_repetitions=%d" % repetitions,
-                               "--benchmark_report_aggregates_only=%s" % ("true" if repetitions > 1 else "false"),
+                               "--benchmark_repetitions=%d" % args.repetitions,
+                               "--benchmark_report_aggregates_only=true",
                                "--benchmark_out_format=json",
                                "--benchmark_out=" + os.path.join(out, "%s.%s.json" % (mesh, tag))]
                     result = run(command, dict(env, OMP_NUM_THREADS="1"), log)

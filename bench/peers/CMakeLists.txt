@@ -10,8 +10,8 @@
 #   MESHQ_BENCH_WITH_CGAL=ON                          cgal_bench (find_package(CGAL), Debian's libcgal-dev)
 #   MESHQ_BENCH_WITH_OPENMESH=ON                      openmesh_bench (find_package(OpenMesh), libopenmesh-dev)
 #
-# With any of them, meshq_peer_checks too: meshq's values of the checks bench/peers/check_peers.py
-# compares the peers' with.
+# With any of them, meshq_peer_bench too: meshq timed the way the peer programs time the peers (from
+# positions, one thread), and the check values bench/peers/check_peers.py compares the peers' with.
 
 set(MESHQ_BENCH_AGAINST_LIBIGL "" CACHE PATH "libigl's include directory: build bench/peers/libigl_bench")
 set(MESHQ_BENCH_AGAINST_PMP "" CACHE PATH "pmp-library install prefix (64-bit scalars): build bench/peers/pmp_bench")
@@ -36,8 +36,8 @@ function(meshq_peer_program target)
   meshq_target_warnings(${target})
 endfunction()
 
-meshq_peer_program(meshq_peer_checks)
-target_link_libraries(meshq_peer_checks PRIVATE meshq)
+meshq_peer_program(meshq_peer_bench)
+target_link_libraries(meshq_peer_bench PRIVATE meshq)
 
 if(MESHQ_BENCH_AGAINST_LIBIGL)
   find_path(MESHQ_LIBIGL_INCLUDE_DIR igl/cotmatrix.h HINTS "${MESHQ_BENCH_AGAINST_LIBIGL}" NO_DEFAULT_PATH)

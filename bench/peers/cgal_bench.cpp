@@ -6,10 +6,9 @@
 //                               and polygon vectors in memory (the positions included)
 //   faceAreas, edgeLengths      PMP::face_area / PMP::edge_length per element into a vector: the same
 //   faceNormals                 PMP::compute_face_normals into a face property map: the same
-//   vertexNormals               PMP::compute_vertex_normals on computed face normals (as meshq_bench
-//                               requires them untimed): the "most visible" normal (the direction
-//                               that maximises the smallest angle to the incident face normals),
-//                               not angle-weighted: other values
+//   vertexNormals               PMP::compute_vertex_normals (computing the face normals itself): the
+//                               "most visible" normal (the direction that maximises the smallest
+//                               angle to the incident face normals), not angle-weighted: other values
 
 #include "peer_harness.h"
 
@@ -149,8 +148,6 @@ void registerCases() {
   });
   addCase("quantity/vertexNormals", [](benchmark::State& state) {
     Mesh& m = mesh();
-    FaceNormals faceNormals = m.add_property_map<FaceIndex, Vector>("f:dependency", CGAL::NULL_VECTOR).first;
-    PMP::compute_face_normals(m, faceNormals);
     VertexNormals normals;
     measure(
         state,
@@ -159,7 +156,7 @@ void registerCases() {
         },
         [&] {
           normals = m.add_property_map<VertexIndex, Vector>("v:normal", CGAL::NULL_VECTOR).first;
-          PMP::compute_vertex_normals(m, normals, PMP::parameters::face_normal_map(faceNormals));
+          PMP::compute_vertex_normals(m, normals);
         },
         [&](benchmark::State& s) {
           double dotPosition = 0;
@@ -169,7 +166,6 @@ void registerCases() {
           }
           peers::check(s, "dot_position", dotPosition);
         });
-    m.remove_property_map(faceNormals);
   });
 }
 

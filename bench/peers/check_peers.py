@@ -4,7 +4,7 @@
     check_peers.py DIR [--mesh spot_4] [--tolerance 1e-9]
 
 DIR holds <mesh>.<tag>.json as bench/run_benchmarks.py writes them (DIR/default for its default
-allocator): meshq-checks (meshq_peer_checks) and the peers (libigl, pmp, cgal, openmesh). Every case
+allocator): meshq-peer (meshq_peer_bench) and the peers (libigl, pmp, cgal, openmesh). Every case
 records order-independent aggregates of its result as counters check_<what> (bench/peers/
 peer_harness.h): sums and sums of squares of the values, sum of n . p for normals, squared
 Frobenius norm and trace for matrices, vertex and face counts for loading. A peer's value must be
@@ -61,9 +61,9 @@ def main():
     parser.add_argument("--mesh", default="spot_4")
     parser.add_argument("--tolerance", type=float, default=1e-9)
     args = parser.parse_args()
-    meshq_path = os.path.join(args.dir, "%s.meshq-checks.json" % args.mesh)
+    meshq_path = os.path.join(args.dir, "%s.meshq-peer.json" % args.mesh)
     if not os.path.exists(meshq_path):
-        sys.exit("no %s (run bench/run_benchmarks.py with meshq_peer_checks built)" % meshq_path)
+        sys.exit("no %s (run bench/run_benchmarks.py with meshq_peer_bench built)" % meshq_path)
     meshq = checks(meshq_path)
     print("| peer | case | check | peer value | meshq value | factor | relative difference | verdict |")
     print("|---|---|---|--:|--:|--:|--:|---|")

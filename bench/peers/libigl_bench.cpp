@@ -7,8 +7,8 @@
 //                               appears twice (factor 2 on a closed mesh)
 //   cornerAngles                igl::internal_angles: #F x 3 corner angles, the same values
 //   faceNormals                 igl::per_face_normals: unit normals, the same
-//   vertexNormals               igl::per_vertex_normals, angle-weighted: the same; it computes the
-//                               face normals itself, which meshq_bench requires untimed
+//   vertexNormals               igl::per_vertex_normals, angle-weighted (computing the face normals
+//                               itself): the same
 //   vertexGaussianCurvatures    igl::gaussian_curvature: angle defect 2 pi - sum of angles, the same
 //   cotanLaplacian              igl::cotmatrix: negative semi-definite, -L (factor -1 on the trace)
 //   vertexLumpedMassMatrix      igl::massmatrix, MASSMATRIX_TYPE_BARYCENTRIC: the same

@@ -5,13 +5,12 @@
 //   faceAreas, edgeLengths      calc_face_area / calc_edge_length per element into a vector: the same
 //   cornerAngles                calc_sector_angle per interior halfedge (the angle of the corner
 //                               the halfedge points into): the same set of values
-//   edgeDihedralAngles          calc_dihedral_angle per edge (from its own sector normals; meshq_bench
-//                               requires the face normals untimed): the same values, up to its acos
-//                               (about 1e-8 rad on nearly flat edges)
+//   edgeDihedralAngles          calc_dihedral_angle per edge (from its own sector normals): the same
+//                               values, up to its acos (about 1e-8 rad on nearly flat edges)
 //   faceNormals                 request_face_normals + update_face_normals: the same
-//   vertexNormals               request_vertex_normals + update_vertex_normals on computed face
-//                               normals (as meshq_bench requires them untimed): the normalised plain
-//                               sum of the face normals, not angle-weighted: other values
+//   vertexNormals               request + update of the face normals, then of the vertex normals
+//                               (OpenMesh's vertex normals need the face normals): the normalised
+//                               plain sum of the face normals, not angle-weighted: other values
 
 #include "peer_harness.h"
 
@@ -148,11 +147,15 @@ void registerCases() {
   });
   addCase("quantity/vertexNormals", [](benchmark::State& state) {
     Mesh& m = mesh();
-    m.request_face_normals();
-    m.update_face_normals();
     measure(
-        state, [&] { m.release_vertex_normals(); },
+        state,
         [&] {
+          m.release_vertex_normals();
+          m.release_face_normals();
+        },
+        [&] {
+          m.request_face_normals();
+          m.update_face_normals();
           m.request_vertex_normals();
           m.update_vertex_normals();
         },
@@ -164,7 +167,6 @@ void registerCases() {
           }
           peers::check(s, "dot_position", dotPosition);
         });
-    m.release_face_normals();
   });
 }
 

@@ -3,12 +3,12 @@
 // once with the suite's bare OBJ reader (the soup meshq_bench builds its meshes from), case
 // registration under meshq_bench's case names, and the check values each case records.
 //
-// A case times one call of the peer as a user makes it; what the call needs (the peer's mesh,
-// a dependency meshq_bench also requires untimed) is prepared outside the timed region, and the
-// result is allocated inside it, as in meshq_bench's cold require. After the timed call the case
-// records check values of its result as counters named "check_<what>" (the aggregates below,
-// independent of element order); bench/peers/check_peers.py compares them with the values
-// meshq_peer_checks prints for meshq, with the factor the peer's convention implies.
+// A case times the peer's calls as a user makes them, from positions: the peer's mesh is prepared
+// outside the timed region; everything the quantity needs is computed, and the result allocated,
+// inside it (meshq_peer_bench times meshq the same way). After the timed call the case records
+// check values of its result as counters named "check_<what>" (the aggregates below, independent
+// of element order); bench/peers/check_peers.py compares them with meshq_peer_bench's, with the
+// factor the peer's convention implies.
 //
 // Options: --mesh=PATH.obj (the case suffix is the file's stem, e.g. spot_4), --iterations=N
 // (default 1), then Google Benchmark's --benchmark_*.

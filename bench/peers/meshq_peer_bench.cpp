@@ -1,7 +1,9 @@
-// meshq's values of the peer programs' checks (bench/peers/peer_harness.h): every case any peer
-// program has, run through the same harness on the same soup, recording the same check counters.
-// bench/peers/check_peers.py compares each peer's counters with these. The times this program
-// reports are not the comparison's: the meshq column of docs/BENCHMARKS.md comes from meshq_bench.
+// meshq in the peers' terms: every case any peer program has, through the same harness, on the same
+// soup, on one thread, recording the same check values (bench/peers/check_peers.py compares the
+// peers' with these). Each quantity case is timed from positions, as the peers compute it: a fresh
+// VertexPositionGeometry per iteration (untimed) and the require timed with every dependency it
+// computes (meshq_bench's cases time the quantity's own kernel, its dependencies required
+// untimed). construct/manifold includes the positions, as the peers' constructions do.
 
 #include "peer_harness.h"
 
@@ -9,6 +11,7 @@
 #include "geometrycentral/surface/meshio.h"
 #include "geometrycentral/surface/simple_polygon_mesh.h"
 #include "geometrycentral/surface/vertex_position_geometry.h"
+#include "geometrycentral/utilities/parallel.h"
 
 #include <memory>
 #include <tuple>
@@ -25,14 +28,24 @@ struct Built {
   std::unique_ptr<VertexPositionGeometry> geometry;
 };
 
+// The soup's polygons as meshq's constructors take them (prepared once, untimed, as meshq_bench does).
+const std::vector<std::vector<size_t>>& polygons() {
+  static const std::vector<std::vector<size_t>> p = [] {
+    const bench::PlainSoup& soup = peers::peerMesh().soup;
+    std::vector<std::vector<size_t>> out(soup.nFaces());
+    for (size_t f = 0; f < soup.nFaces(); f++) {
+      out[f].assign(soup.faceVertex.begin() + soup.faceStart[f], soup.faceVertex.begin() + soup.faceStart[f + 1]);
+    }
+    return out;
+  }();
+  return p;
+}
+
+// The manifold mesh and a geometry on the soup's positions.
 Built build() {
   const bench::PlainSoup& soup = peers::peerMesh().soup;
-  std::vector<std::vector<size_t>> polygons(soup.nFaces());
-  for (size_t f = 0; f < soup.nFaces(); f++) {
-    polygons[f].assign(soup.faceVertex.begin() + soup.faceStart[f], soup.faceVertex.begin() + soup.faceStart[f + 1]);
-  }
   Built b;
-  b.mesh = std::make_unique<ManifoldSurfaceMesh>(polygons);
+  b.mesh = std::make_unique<ManifoldSurfaceMesh>(polygons());
   VertexData<Vector3> positions(*b.mesh);
   for (Vertex v : b.mesh->vertices()) {
     const double* p = &soup.xyz[3 * v.getIndex()];
@@ -47,13 +60,18 @@ Built& built() {
   return b;
 }
 
-// Runs require() once per iteration on the shared geometry (the checks need the values, not
-// cold timings), then record(state, geometry).
+// Per iteration: a fresh geometry on the built mesh (untimed), require() timed; then
+// record(state, geometry) of the last one.
 template <typename Require, typename Record>
 void once(benchmark::State& state, Require require, Record record) {
-  VertexPositionGeometry& g = *built().geometry;
-  for (auto _ : state) bench::timeIteration(state, [&] { require(g); });
-  record(state, g);
+  Built& b = built();
+  std::unique_ptr<VertexPositionGeometry> g;
+  for (auto _ : state) {
+    g.reset();
+    g = std::make_unique<VertexPositionGeometry>(*b.mesh, b.geometry->vertexPositions);
+    bench::timeIteration(state, [&] { require(*g); });
+  }
+  record(state, *g);
 }
 
 template <typename Data, typename Elements>
@@ -84,9 +102,14 @@ void registerCases() {
     recordCounts(state, *read);
   });
   addCase("construct/manifold", [](benchmark::State& state) {
-    std::unique_ptr<ManifoldSurfaceMesh> constructed;
-    for (auto _ : state) bench::timeIteration(state, [&] { constructed = build().mesh; });
-    recordCounts(state, *constructed);
+    polygons();
+    Built constructed;
+    for (auto _ : state) {
+      constructed.geometry.reset(); // the geometry before the mesh it lives on
+      constructed.mesh.reset();
+      bench::timeIteration(state, [&] { constructed = build(); });
+    }
+    recordCounts(state, *constructed.mesh);
   });
   SurfaceMesh& mesh = *built().mesh;
   addCase("quantity/faceAreas", [&](benchmark::State& state) {
@@ -167,4 +190,7 @@ void registerCases() {
 
 } // namespace
 
-int main(int argc, char** argv) { return peers::peerMain(argc, argv, "meshq", registerCases); }
+int main(int argc, char** argv) {
+  geometrycentral::setNumThreads(1); // the peers are single-threaded
+  return peers::peerMain(argc, argv, "meshq", registerCases);
+}
