@@ -1,6 +1,8 @@
 // meshq_bench's cases where libigl has the operation (header-only libigl over Eigen matrices: V is
 // #V x 3 positions, F is #F x 3 vertex indices; libigl has no halfedge mesh, so there is no
-// construct or read-into-a-mesh case). Conventions, as check_peers.py checks them against meshq:
+// construct or read-into-a-mesh case). Several of these functions run igl::parallel_for loops; main
+// sets libigl's thread count to 1, as every peer runs single-threaded here. Conventions, as
+// check_peers.py checks them against meshq:
 //   parse/obj                   igl::readOBJ into V, F (meshq: SimplePolygonMesh from the file)
 //   faceAreas                   igl::doublearea: twice the area (factor 2 on the sum)
 //   edgeLengths                 igl::edge_lengths: #F x 3, per face side, so every interior edge
@@ -17,6 +19,7 @@
 #include "peer_harness.h"
 
 #include <igl/cotmatrix.h>
+#include <igl/default_num_threads.h>
 #include <igl/doublearea.h>
 #include <igl/edge_lengths.h>
 #include <igl/gaussian_curvature.h>
@@ -190,4 +193,7 @@ void registerCases() {
 
 } // namespace
 
-int main(int argc, char** argv) { return peers::peerMain(argc, argv, "libigl", registerCases); }
+int main(int argc, char** argv) {
+  igl::default_num_threads(1); // the first call fixes the count igl::parallel_for uses
+  return peers::peerMain(argc, argv, "libigl", registerCases);
+}
