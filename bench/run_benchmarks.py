@@ -11,7 +11,8 @@ each thread count (bare-array baselines only with 1 thread), then gc_bench, then
 of bench/peers/ that were built and meshq_peer_bench (meshq timed as they time the peers), all
 single-threaded (OMP_NUM_THREADS=1). Then, in a fresh process per measurement, the peak memory of
 the memory meshes. Results go to DIR/<allocator>/<mesh>.<tag>.json (tags meshq-1t, meshq-2t, gc,
-libigl, pmp, cgal, openmesh, meshq-peer) and DIR/<allocator>/memory.jsonl; report.py turns them into tables. 'retain' runs with
+libigl, pmp, cgal, openmesh, meshq-peer) and DIR/<allocator>/memory.jsonl; report.py turns them
+into tables. 'retain' runs with
 GLIBC_TUNABLES=glibc.malloc.mmap_max=0:glibc.malloc.trim_threshold=68719476736 (freed memory stays
 in the heap, so a cold require does not page-fault fresh pages in).
 """

@@ -51,7 +51,8 @@ const Soup& soup() {
     }
     out.polygons.resize(plain.nFaces());
     for (size_t f = 0; f < plain.nFaces(); f++) {
-      out.polygons[f].assign(plain.faceVertex.begin() + plain.faceStart[f], plain.faceVertex.begin() + plain.faceStart[f + 1]);
+      out.polygons[f].assign(plain.faceVertex.begin() + plain.faceStart[f],
+                             plain.faceVertex.begin() + plain.faceStart[f + 1]);
     }
     return out;
   }();
@@ -73,12 +74,6 @@ Mesh& mesh() {
 void recordCounts(benchmark::State& state, const std::unique_ptr<Mesh>& m) {
   peers::check(state, "vertices", static_cast<double>(m->number_of_vertices()));
   peers::check(state, "faces", static_cast<double>(m->number_of_faces()));
-}
-
-void recordValues(benchmark::State& state, const std::vector<double>& values) {
-  peers::Sums sums;
-  for (double x : values) sums.add(x);
-  sums.record(state);
 }
 
 using FaceNormals = Mesh::Property_map<FaceIndex, Vector>;
@@ -110,7 +105,7 @@ void registerCases() {
           for (FaceIndex f : m.faces()) areas[f.idx()] = PMP::face_area(f, m);
           return areas;
         },
-        recordValues);
+        peers::checkValues);
   });
   addCase("quantity/edgeLengths", [](benchmark::State& state) {
     Mesh& m = mesh();
@@ -121,7 +116,7 @@ void registerCases() {
           for (Mesh::Edge_index e : m.edges()) lengths[e.idx()] = PMP::edge_length(e, m);
           return lengths;
         },
-        recordValues);
+        peers::checkValues);
   });
   addCase("quantity/faceNormals", [](benchmark::State& state) {
     Mesh& m = mesh();

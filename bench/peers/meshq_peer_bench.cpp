@@ -89,7 +89,8 @@ void recordCounts(benchmark::State& state, const SurfaceMesh& mesh) {
 void registerCases() {
   addCase("parse/obj", [](benchmark::State& state) {
     std::unique_ptr<SimplePolygonMesh> soup;
-    for (auto _ : state) bench::timeIteration(state, [&] { soup = std::make_unique<SimplePolygonMesh>(peers::peerMesh().path); });
+    for (auto _ : state)
+      bench::timeIteration(state, [&] { soup = std::make_unique<SimplePolygonMesh>(peers::peerMesh().path); });
     peers::check(state, "vertices", static_cast<double>(soup->nVertices()));
     peers::check(state, "faces", static_cast<double>(soup->nFaces()));
   });
@@ -113,45 +114,56 @@ void registerCases() {
   });
   SurfaceMesh& mesh = *built().mesh;
   addCase("quantity/faceAreas", [&](benchmark::State& state) {
-    once(state, [](VertexPositionGeometry& g) { g.requireFaceAreas(); },
+    once(
+        state, [](VertexPositionGeometry& g) { g.requireFaceAreas(); },
         [&](benchmark::State& s, VertexPositionGeometry& g) { recordSums(s, g.faceAreas, mesh.faces()); });
   });
   addCase("quantity/edgeLengths", [&](benchmark::State& state) {
-    once(state, [](VertexPositionGeometry& g) { g.requireEdgeLengths(); },
+    once(
+        state, [](VertexPositionGeometry& g) { g.requireEdgeLengths(); },
         [&](benchmark::State& s, VertexPositionGeometry& g) { recordSums(s, g.edgeLengths, mesh.edges()); });
   });
   addCase("quantity/cornerAngles", [&](benchmark::State& state) {
-    once(state, [](VertexPositionGeometry& g) { g.requireCornerAngles(); },
+    once(
+        state, [](VertexPositionGeometry& g) { g.requireCornerAngles(); },
         [&](benchmark::State& s, VertexPositionGeometry& g) { recordSums(s, g.cornerAngles, mesh.corners()); });
   });
   addCase("quantity/edgeDihedralAngles", [&](benchmark::State& state) {
-    once(state, [](VertexPositionGeometry& g) { g.requireEdgeDihedralAngles(); },
+    once(
+        state, [](VertexPositionGeometry& g) { g.requireEdgeDihedralAngles(); },
         [&](benchmark::State& s, VertexPositionGeometry& g) { recordSums(s, g.edgeDihedralAngles, mesh.edges()); });
   });
   addCase("quantity/vertexGaussianCurvatures", [&](benchmark::State& state) {
-    once(state, [](VertexPositionGeometry& g) { g.requireVertexGaussianCurvatures(); },
+    once(
+        state, [](VertexPositionGeometry& g) { g.requireVertexGaussianCurvatures(); },
         [&](benchmark::State& s, VertexPositionGeometry& g) {
           recordSums(s, g.vertexGaussianCurvatures, mesh.vertices());
         });
   });
   addCase("quantity/vertexMeanCurvatures", [&](benchmark::State& state) {
-    once(state, [](VertexPositionGeometry& g) { g.requireVertexMeanCurvatures(); },
-        [&](benchmark::State& s, VertexPositionGeometry& g) { recordSums(s, g.vertexMeanCurvatures, mesh.vertices()); });
+    once(
+        state, [](VertexPositionGeometry& g) { g.requireVertexMeanCurvatures(); },
+        [&](benchmark::State& s, VertexPositionGeometry& g) {
+          recordSums(s, g.vertexMeanCurvatures, mesh.vertices());
+        });
   });
   addCase("quantity/vertexMinPrincipalCurvatures", [&](benchmark::State& state) {
-    once(state, [](VertexPositionGeometry& g) { g.requireVertexMinPrincipalCurvatures(); },
+    once(
+        state, [](VertexPositionGeometry& g) { g.requireVertexMinPrincipalCurvatures(); },
         [&](benchmark::State& s, VertexPositionGeometry& g) {
           recordSums(s, g.vertexMinPrincipalCurvatures, mesh.vertices());
         });
   });
   addCase("quantity/vertexMaxPrincipalCurvatures", [&](benchmark::State& state) {
-    once(state, [](VertexPositionGeometry& g) { g.requireVertexMaxPrincipalCurvatures(); },
+    once(
+        state, [](VertexPositionGeometry& g) { g.requireVertexMaxPrincipalCurvatures(); },
         [&](benchmark::State& s, VertexPositionGeometry& g) {
           recordSums(s, g.vertexMaxPrincipalCurvatures, mesh.vertices());
         });
   });
   addCase("quantity/faceNormals", [&](benchmark::State& state) {
-    once(state, [](VertexPositionGeometry& g) { g.requireFaceNormals(); },
+    once(
+        state, [](VertexPositionGeometry& g) { g.requireFaceNormals(); },
         [&](benchmark::State& s, VertexPositionGeometry& g) {
           double dotCentroid = 0, sumSquares = 0;
           for (Face f : mesh.faces()) {
@@ -164,7 +176,8 @@ void registerCases() {
         });
   });
   addCase("quantity/vertexNormals", [&](benchmark::State& state) {
-    once(state, [](VertexPositionGeometry& g) { g.requireVertexNormals(); },
+    once(
+        state, [](VertexPositionGeometry& g) { g.requireVertexNormals(); },
         [&](benchmark::State& s, VertexPositionGeometry& g) {
           double dotPosition = 0;
           for (Vertex v : mesh.vertices()) {
@@ -175,15 +188,18 @@ void registerCases() {
         });
   });
   addCase("quantity/cotanLaplacian", [](benchmark::State& state) {
-    once(state, [](VertexPositionGeometry& g) { g.requireCotanLaplacian(); },
+    once(
+        state, [](VertexPositionGeometry& g) { g.requireCotanLaplacian(); },
         [](benchmark::State& s, VertexPositionGeometry& g) { peers::checkSparse(s, g.cotanLaplacian); });
   });
   addCase("quantity/vertexLumpedMassMatrix", [](benchmark::State& state) {
-    once(state, [](VertexPositionGeometry& g) { g.requireVertexLumpedMassMatrix(); },
+    once(
+        state, [](VertexPositionGeometry& g) { g.requireVertexLumpedMassMatrix(); },
         [](benchmark::State& s, VertexPositionGeometry& g) { peers::checkSparse(s, g.vertexLumpedMassMatrix); });
   });
   addCase("quantity/vertexGalerkinMassMatrix", [](benchmark::State& state) {
-    once(state, [](VertexPositionGeometry& g) { g.requireVertexGalerkinMassMatrix(); },
+    once(
+        state, [](VertexPositionGeometry& g) { g.requireVertexGalerkinMassMatrix(); },
         [](benchmark::State& s, VertexPositionGeometry& g) { peers::checkSparse(s, g.vertexGalerkinMassMatrix); });
   });
 }

@@ -62,12 +62,6 @@ void recordCounts(benchmark::State& state, const std::unique_ptr<Mesh>& m) {
   peers::check(state, "faces", static_cast<double>(m->n_faces()));
 }
 
-void recordValues(benchmark::State& state, const std::vector<double>& values) {
-  peers::Sums sums;
-  for (double x : values) sums.add(x);
-  sums.record(state);
-}
-
 void registerCases() {
   addCase("read/obj-manifold", [](benchmark::State& state) {
     measure(
@@ -89,7 +83,7 @@ void registerCases() {
           for (Mesh::FaceHandle f : m.faces()) areas[f.idx()] = m.calc_face_area(f);
           return areas;
         },
-        recordValues);
+        peers::checkValues);
   });
   addCase("quantity/edgeLengths", [](benchmark::State& state) {
     Mesh& m = mesh();
@@ -100,7 +94,7 @@ void registerCases() {
           for (Mesh::EdgeHandle e : m.edges()) lengths[e.idx()] = m.calc_edge_length(e);
           return lengths;
         },
-        recordValues);
+        peers::checkValues);
   });
   addCase("quantity/cornerAngles", [](benchmark::State& state) {
     Mesh& m = mesh();
@@ -113,7 +107,7 @@ void registerCases() {
           }
           return angles;
         },
-        recordValues);
+        peers::checkValues);
   });
   addCase("quantity/edgeDihedralAngles", [](benchmark::State& state) {
     Mesh& m = mesh();
@@ -124,7 +118,7 @@ void registerCases() {
           for (Mesh::EdgeHandle e : m.edges()) angles[e.idx()] = m.calc_dihedral_angle(e);
           return angles;
         },
-        recordValues);
+        peers::checkValues);
   });
   addCase("quantity/faceNormals", [](benchmark::State& state) {
     Mesh& m = mesh();

@@ -22,12 +22,13 @@
 #include <functional>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 namespace peers {
 
 struct PeerMesh {
   std::string path;
-  std::string name;     // the file's stem: the case suffix
+  std::string name;      // the file's stem: the case suffix
   bench::PlainSoup soup; // unreferenced vertices dropped, as meshq_bench does
 };
 
@@ -59,7 +60,8 @@ void measure(benchmark::State& state, Prepare prepare, Compute compute, Record r
 
 template <typename Compute, typename Record>
 void measure(benchmark::State& state, Compute compute, Record record) {
-  measure(state, [] {}, compute, record);
+  measure(
+      state, [] {}, compute, record);
 }
 
 // Records the check value `what` of this case's result.
@@ -79,6 +81,13 @@ struct Sums {
     check(state, "sum_sq", sumSquares);
   }
 };
+
+// The Sums checks of a result stored as one value per element.
+inline void checkValues(benchmark::State& state, const std::vector<double>& values) {
+  Sums sums;
+  for (double x : values) sums.add(x);
+  sums.record(state);
+}
 
 // A sparse matrix's checks: the squared Frobenius norm and the trace (Eigen's SparseMatrix of
 // whichever Eigen version the peer uses).

@@ -65,12 +65,6 @@ void recordCounts(benchmark::State& state, const pmp::SurfaceMesh& m) {
   peers::check(state, "faces", m.n_faces());
 }
 
-void recordValues(benchmark::State& state, const std::vector<double>& values) {
-  peers::Sums sums;
-  for (double x : values) sums.add(x);
-  sums.record(state);
-}
-
 template <typename T>
 void dropVertexProperty(pmp::SurfaceMesh& m, const char* name) {
   if (auto p = m.get_vertex_property<T>(name)) m.remove_vertex_property(p);
@@ -89,7 +83,7 @@ void registerCases() {
   });
   addCase("construct/manifold", [](benchmark::State& state) {
     measure(state, buildMesh,
-        [](benchmark::State& s, const std::unique_ptr<pmp::SurfaceMesh>& m) { recordCounts(s, *m); });
+            [](benchmark::State& s, const std::unique_ptr<pmp::SurfaceMesh>& m) { recordCounts(s, *m); });
   });
   addCase("quantity/faceAreas", [](benchmark::State& state) {
     pmp::SurfaceMesh& m = mesh();
@@ -100,7 +94,7 @@ void registerCases() {
           for (pmp::Face f : m.faces()) areas[f.idx()] = pmp::face_area(m, f);
           return areas;
         },
-        recordValues);
+        peers::checkValues);
   });
   addCase("quantity/edgeLengths", [](benchmark::State& state) {
     pmp::SurfaceMesh& m = mesh();
@@ -111,7 +105,7 @@ void registerCases() {
           for (pmp::Edge e : m.edges()) lengths[e.idx()] = pmp::edge_length(m, e);
           return lengths;
         },
-        recordValues);
+        peers::checkValues);
   });
   addCase("quantity/faceNormals", [](benchmark::State& state) {
     pmp::SurfaceMesh& m = mesh();
