@@ -182,6 +182,15 @@ public:
     common.final_ll = 1; // LLᴴ also when simplicial: a pivot ≤ 0 then fails (an LDLᴴ would accept it)
     common.nmethods = 1; // AMD alone (see the note at the top)
     common.method[0].ordering = CHOLMOD_AMD;
+    // Supernodal amalgamation: CHOLMOD merges a child supernode into its parent when the merged one
+    // has at most nrelax[0] columns, or at most nrelax[1] / nrelax[2] columns and a fraction of
+    // explicit zeros below zrelax[0] / zrelax[1]. Twice CHOLMOD's defaults (4, 16, 48) make fewer,
+    // larger BLAS blocks out of the many tiny supernodes of a mesh Laplacian's AMD factor: the
+    // factorisation is 10–20 % faster for a factor that stores more zeros, and a solve with it
+    // 10–15 % slower (docs/BENCHMARKS.md, Sparse solvers).
+    common.nrelax[0] = 8;
+    common.nrelax[1] = 32;
+    common.nrelax[2] = 96;
     SingleThreadScope threads;
     WideMatrix<T> wide(A);
     cholmod_sparse view = cholmodView(*wide.ptr, 1);
