@@ -14,6 +14,8 @@
 #include "bench_support.h"
 #include "solver_cases.h"
 
+#include "geometrycentral/numerical/linear_solvers.h" // eigenvectorResidual, for the counters only
+
 #include <cholmod.h>
 
 #include <Eigen/Cholesky>

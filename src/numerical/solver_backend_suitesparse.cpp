@@ -184,13 +184,13 @@ public:
     common.method[0].ordering = CHOLMOD_AMD;
     // Supernodal amalgamation: CHOLMOD merges a child supernode into its parent when the merged one
     // has at most nrelax[0] columns, or at most nrelax[1] / nrelax[2] columns and a fraction of
-    // explicit zeros below zrelax[0] / zrelax[1]. Twice CHOLMOD's defaults (4, 16, 48) make fewer,
-    // larger BLAS blocks out of the many tiny supernodes of a mesh Laplacian's AMD factor: the
-    // factorisation is 10–20 % faster for a factor that stores more zeros, and a solve with it
-    // 10–15 % slower (docs/BENCHMARKS.md, Sparse solvers).
-    common.nrelax[0] = 8;
-    common.nrelax[1] = 32;
-    common.nrelax[2] = 96;
+    // explicit zeros below zrelax[0] / zrelax[1]. One and a half times CHOLMOD's defaults (4, 16,
+    // 48) make fewer, larger BLAS blocks of the many tiny supernodes of a mesh Laplacian's AMD
+    // factor: the factorisation is about 7 % faster, and a solve with the factor, which stores more
+    // zeros, about 5 % slower (docs/BENCHMARKS.md, Sparse solvers).
+    common.nrelax[0] = 6;
+    common.nrelax[1] = 24;
+    common.nrelax[2] = 64;
     SingleThreadScope threads;
     WideMatrix<T> wide(A);
     cholmod_sparse view = cholmodView(*wide.ptr, 1);
