@@ -98,8 +98,6 @@ size_t flipToDelaunay(SurfaceMesh& mesh, EdgeData<double>& edgeLengths, FlipType
       throw std::logic_error(std::string(call) + ": a manifold mesh with " + std::to_string(nHalfedges) +
                              " halfedge slots for " + std::to_string(nEdges) + " edge slots");
     }
-    const size_t* rawFace = mesh.rawHalfedgeFace().data();
-    const size_t nFaces = mesh.nFacesCapacity();
     FreshBuffer<uint32_t> next = allocateFresh<uint32_t>(2 * nEdges), tail = allocateFresh<uint32_t>(2 * nEdges);
     FreshBuffer<char> fixed = allocateFresh<char>(nEdges);
     MESHQ_PARALLEL_FOR(nEdges)
@@ -109,7 +107,12 @@ size_t flipToDelaunay(SurfaceMesh& mesh, EdgeData<double>& edgeLengths, FlipType
       next[h + 1] = narrow(rawNext[h + 1]);
       tail[h] = narrow(rawTail[h]);
       tail[h + 1] = narrow(rawTail[h + 1]);
-      fixed[e] = rawNext[h] == INVALID_IND || rawFace[h] >= nFaces || rawFace[h + 1] >= nFaces;
+      fixed[e] = rawNext[h] == INVALID_IND; // a dead slot
+    }
+    // Boundary edges stay: the edges of the exterior halfedges, found by walking the boundary loops
+    // (fewer than the faces' halfedges, whose face array need not be read).
+    for (BoundaryLoop loop : mesh.boundaryLoops()) {
+      for (Halfedge h : loop.adjacentHalfedges()) fixed[h.edge().getIndex()] = 1;
     }
     ImplicitTwinTopology topology{next.get(), tail.get(), fixed.get()};
     nFlips = flipToDelaunayArrays(topology, lengths, nEdges, test, delaunayEPS, &flipped);
